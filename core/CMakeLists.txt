@@ -1,0 +1,56 @@
+# The paradyn C++ core: a standalone library with its own tests.
+cmake_minimum_required(VERSION 3.18)
+project(paradyn VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+include(CMakeDependentOption)
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" PARADYN_TOP_LEVEL)
+option(PARADYN_BUILD_TESTS "Build the C++ unit tests" ${PARADYN_TOP_LEVEL})
+
+find_package(Eigen3 3.3 NO_MODULE QUIET)
+if(NOT Eigen3_FOUND)
+  # No system Eigen: take the one PyPI's cmeel-eigen installs.
+  find_package(Python COMPONENTS Interpreter REQUIRED)
+  execute_process(COMMAND "${Python_EXECUTABLE}" -m cmeel cmake
+                  OUTPUT_VARIABLE CMEEL_PREFIX OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE PATHS "${CMEEL_PREFIX}" NO_DEFAULT_PATH)
+endif()
+
+add_library(paradyn
+  src/model.cpp
+  src/data.cpp
+  src/chain.cpp
+  src/positions.cpp
+  src/velocities.cpp
+  src/accelerations.cpp
+  src/virtual_velocities.cpp
+  src/inverse_dynamics.cpp
+  src/evaluate.cpp
+  src/energy.cpp
+)
+add_library(paradyn::paradyn ALIAS paradyn)
+target_include_directories(paradyn PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(paradyn PUBLIC Eigen3::Eigen)
+target_compile_features(paradyn PUBLIC cxx_std_17)
+set_target_properties(paradyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(paradyn PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+
+if(PARADYN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_executable(paradyn_tests
+    tests/test_model.cpp
+    tests/test_kinematics.cpp
+    tests/test_dynamics.cpp
+  )
+  target_link_libraries(paradyn_tests PRIVATE paradyn GTest::gtest_main)
+  include(GoogleTest)
+  gtest_discover_tests(paradyn_tests)
+endif()

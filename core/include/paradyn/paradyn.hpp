@@ -1,0 +1,8 @@
+// paradyn: inverse kinematics and dynamics of the 3-DOF parallel robot with
+// prismatic actuators (Zhang & Staicu). Include this one header.
+#pragma once
+
+#include "paradyn/algorithms.hpp"
+#include "paradyn/data.hpp"
+#include "paradyn/energy.hpp"
+#include "paradyn/model.hpp"

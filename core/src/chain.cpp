@@ -1,0 +1,74 @@
+#include "paradyn/chain.hpp"
+
+namespace paradyn {
+
+void chain_velocities(Chain& c) {
+  Vec3 omega = Vec3::Zero();     // the base is at rest
+  Vec3 velocity = Vec3::Zero();
+  Vec3 previous = c.origin[0];   // joint 1's centre is fixed in the base
+  for (int k = 0; k < Chain::kBodies; ++k) {
+    const Vec3 r = c.origin[k] - previous;
+    velocity += omega.cross(r);
+    if (c.joint_type[k] == JointType::revolute) {
+      omega += c.rate(k) * c.axis[k];
+    } else {
+      velocity += c.rate(k) * c.axis[k];
+    }
+    c.omega[k] = omega;
+    c.velocity[k] = velocity;
+    previous = c.origin[k];
+  }
+}
+
+void chain_accelerations(Chain& c) {
+  Vec3 omega = Vec3::Zero();
+  Vec3 epsilon = Vec3::Zero();
+  Vec3 acceleration = Vec3::Zero();
+  Vec3 previous = c.origin[0];
+  for (int k = 0; k < Chain::kBodies; ++k) {
+    const Vec3 r = c.origin[k] - previous;
+    const Vec3& u = c.axis[k];
+    acceleration += epsilon.cross(r) + omega.cross(omega.cross(r));
+    const Vec3 omega_x_u = omega.cross(u);
+    if (c.joint_type[k] == JointType::revolute) {
+      epsilon += c.accel(k) * u + c.rate(k) * omega_x_u;
+      omega += c.rate(k) * u;
+    } else {
+      acceleration += c.accel(k) * u + 2.0 * c.rate(k) * omega_x_u;
+    }
+    c.omega[k] = omega;
+    c.epsilon[k] = epsilon;
+    c.acceleration[k] = acceleration;
+    previous = c.origin[k];
+  }
+}
+
+Vec3 point_velocity(const Chain& c, int body, const Vec3& r) {
+  return c.velocity[body] + c.omega[body].cross(r);
+}
+
+Vec3 point_acceleration(const Chain& c, int body, const Vec3& r) {
+  const Vec3& omega = c.omega[body];
+  return c.acceleration[body] + c.epsilon[body].cross(r) + omega.cross(omega.cross(r));
+}
+
+void chain_wrenches(Chain& c, const Vec3& gravity) {
+  Vec3 force = Vec3::Zero();
+  Vec3 moment = Vec3::Zero();
+  for (int k = Chain::kBodies - 1; k >= 0; --k) {
+    if (k + 1 < Chain::kBodies) {
+      // Carry the outer bodies' wrench from A_{k+1} to A_k.
+      moment += (c.origin[k + 1] - c.origin[k]).cross(force);
+    }
+    const Vec3& r = c.com[k];
+    const Vec3& omega = c.omega[k];
+    const Vec3 body_force = c.mass[k] * (point_acceleration(c, k, r) - gravity);
+    force += body_force;
+    moment += c.inertia[k] * c.epsilon[k] + omega.cross(c.inertia[k] * omega) + r.cross(body_force);
+    c.force[k] = force;
+    c.moment[k] = moment;
+    c.generalized_force(k) = c.axis[k].dot(c.joint_type[k] == JointType::revolute ? moment : force);
+  }
+}
+
+}  // namespace paradyn

@@ -1,0 +1,53 @@
+#include <cmath>
+
+
+#include "paradyn/algorithms.hpp"
+
+namespace paradyn {
+namespace {
+
+// |det J| / (product of its row norms) below this: the strokes no longer fix
+// the platform's motion.
+constexpr double kSingularJacobian = 1e-12;
+
+}  // namespace
+
+Status velocities(const Model& /*model*/, Data& data, const Vec3& qd) {
+  data.failed_leg = -1;
+  if (!qd.allFinite()) return Status::non_finite_input;
+  data.qd = qd;
+
+  // eq. (15): leg D's joint rates are the platform's rates.
+  Chain& d = data.leg[kLegD];
+  d.rate = qd;
+  data.rate_map[kLegD].setIdentity();
+  chain_velocities(d);
+
+  for (int i = 0; i < kActiveLegs; ++i) {
+    Chain& c = data.leg[i];
+    // Velocity of the ball joint per platform rate: v_A4 = P qd.
+    const Vec3& r = data.platform_arm[i];
+    Mat3 platform_point;
+    platform_point << d.axis[0], d.axis[1].cross(r), d.axis[2].cross(r);
+    // eq. (14): omega10 u1 x (A4 - A1) + omega21 u2 x (A4 - A1) + v32 n = v_A4.
+    // Its determinant is |A4 - A1|^2 sin(psi), non-zero after positions().
+    const Vec3 d14 = data.ball_joint[i] - c.origin[0];
+    Mat3 leg_system;
+    leg_system << c.axis[0].cross(d14), c.axis[1].cross(d14), c.axis[2];
+    data.leg_system_inverse[i] = leg_system.inverse();
+    data.rate_map[i] = data.leg_system_inverse[i] * platform_point;
+    c.rate = data.rate_map[i] * qd;
+    chain_velocities(c);
+    data.jacobian.row(i) = data.rate_map[i].row(2);
+    data.stroke_rate(i) = c.rate(2);
+  }
+
+  const double row_scale = data.jacobian.row(0).norm() * data.jacobian.row(1).norm() *
+                           data.jacobian.row(2).norm();
+  if (!(std::abs(data.jacobian.determinant()) > kSingularJacobian * row_scale)) {
+    return Status::singular_jacobian;
+  }
+  return Status::ok;
+}
+
+}  // namespace paradyn
