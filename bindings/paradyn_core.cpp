@@ -1,0 +1,222 @@
+// Python bindings of the paradyn core: Parameters, Model, and the batch
+// evaluation of the inverse model over N samples. No math here.
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nanobind/eigen/dense.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/tuple.h>
+
+#include "paradyn/paradyn.hpp"
+
+namespace nb = nanobind;
+using namespace nb::literals;
+using namespace paradyn;
+
+namespace {
+
+using Samples = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
+
+// One named output: its shape after the sample axis and how to fill one
+// sample's values, in C order, from an evaluated Data.
+struct Output {
+  const char* name;
+  std::vector<size_t> shape;
+  std::function<void(const Model&, const Data&, double*)> write;
+};
+
+void put(double* out, const Vec3& v) { std::memcpy(out, v.data(), 3 * sizeof(double)); }
+void put(double* out, const Mat3& m) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out[3 * r + c] = m(r, c);
+}
+
+// Per-leg vectors (leg, xyz) of the active legs.
+template <typename Get>
+Output per_leg(const char* name, Get get) {
+  return {name, {3, 3}, [get](const Model& m, const Data& d, double* out) {
+            for (int i = 0; i < kActiveLegs; ++i) put(out + 3 * i, get(m, d, i));
+          }};
+}
+
+const std::vector<Output>& outputs() {
+  static const std::vector<Output> table = [] {
+    std::vector<Output> t;
+    const auto scalar = [&t](const char* name, std::function<double(const Model&, const Data&)> get) {
+      t.push_back({name, {}, [get](const Model& m, const Data& d, double* out) { *out = get(m, d); }});
+    };
+    const auto vector = [&t](const char* name, std::function<Vec3(const Data&)> get) {
+      t.push_back({name, {3}, [get](const Model&, const Data& d, double* out) { put(out, get(d)); }});
+    };
+    const auto matrix = [&t](const char* name, std::function<Mat3(const Data&)> get) {
+      t.push_back({name, {3, 3}, [get](const Model&, const Data& d, double* out) { put(out, get(d)); }});
+    };
+    const auto leg_joint = [](int k) {
+      return [k](const Data& d) { return Vec3(d.leg[0].rate(k), d.leg[1].rate(k), d.leg[2].rate(k)); };
+    };
+    const auto leg_joint_accel = [](int k) {
+      return [k](const Data& d) { return Vec3(d.leg[0].accel(k), d.leg[1].accel(k), d.leg[2].accel(k)); };
+    };
+
+    scalar("lambda_D", [](const Model&, const Data& d) { return d.lambda_D; });
+    vector("stroke", [](const Data& d) { return d.stroke; });
+    vector("stroke_rate", [](const Data& d) { return d.stroke_rate; });
+    vector("stroke_accel", [](const Data& d) { return d.stroke_accel; });
+    vector("phi10", [](const Data& d) { return d.phi10; });
+    vector("phi21", [](const Data& d) { return d.phi21; });
+    vector("phi10_rate", leg_joint(0));
+    vector("phi21_rate", leg_joint(1));
+    vector("phi10_accel", leg_joint_accel(0));
+    vector("phi21_accel", leg_joint_accel(1));
+    vector("force", [](const Data& d) { return d.force; });
+    vector("power", [](const Data& d) { return d.power; });
+    matrix("jacobian", [](const Data& d) { return d.jacobian; });
+    matrix("platform_rotation", [](const Data& d) { return d.platform_rotation; });
+    vector("platform_omega", [](const Data& d) { return d.leg[kLegD].omega[2]; });
+    vector("platform_epsilon", [](const Data& d) { return d.leg[kLegD].epsilon[2]; });
+
+    // Joint positions, velocities and accelerations per active leg (leg, xyz).
+    t.push_back(per_leg("base_joint", [](const Model& m, const Data&, int i) { return m.base_joint(i); }));
+    t.push_back(per_leg("piston_joint", [](const Model&, const Data& d, int i) { return d.leg[i].origin[2]; }));
+    t.push_back(per_leg("ball_joint", [](const Model&, const Data& d, int i) { return d.ball_joint[i]; }));
+    t.push_back(per_leg("leg_axis", [](const Model&, const Data& d, int i) { return d.leg_axis[i]; }));
+    t.push_back(per_leg("piston_joint_velocity",
+                        [](const Model&, const Data& d, int i) { return d.leg[i].velocity[2]; }));
+    t.push_back(per_leg("piston_joint_acceleration",
+                        [](const Model&, const Data& d, int i) { return d.leg[i].acceleration[2]; }));
+    t.push_back(per_leg("ball_joint_velocity", [](const Model&, const Data& d, int i) {
+      return point_velocity(d.leg[kLegD], 2, d.platform_arm[i]);
+    }));
+    t.push_back(per_leg("ball_joint_acceleration", [](const Model&, const Data& d, int i) {
+      return point_acceleration(d.leg[kLegD], 2, d.platform_arm[i]);
+    }));
+    // Angular motion of each leg's cross (body 1) and cylinder/piston (bodies 2, 3).
+    t.push_back(per_leg("cross_omega", [](const Model&, const Data& d, int i) { return d.leg[i].omega[0]; }));
+    t.push_back(per_leg("cross_epsilon", [](const Model&, const Data& d, int i) { return d.leg[i].epsilon[0]; }));
+    t.push_back(per_leg("leg_omega", [](const Model&, const Data& d, int i) { return d.leg[i].omega[2]; }));
+    t.push_back(per_leg("leg_epsilon", [](const Model&, const Data& d, int i) { return d.leg[i].epsilon[2]; }));
+    t.push_back({"cross_rotation", {3, 3, 3}, [](const Model&, const Data& d, double* out) {
+                   for (int i = 0; i < kActiveLegs; ++i) put(out + 9 * i, d.cross_rotation[i]);
+                 }});
+    t.push_back({"leg_rotation", {3, 3, 3}, [](const Model&, const Data& d, double* out) {
+                   for (int i = 0; i < kActiveLegs; ++i) put(out + 9 * i, d.leg_rotation[i]);
+                 }});
+    // Virtual velocities, eq. (16): [actuator j, leg joint k] for legs A, B, C, D.
+    t.push_back({"virtual_rates", {3, 4, 3}, [](const Model&, const Data& d, double* out) {
+                   for (int j = 0; j < 3; ++j)
+                     for (int c = 0; c < kLegs; ++c)
+                       for (int k = 0; k < 3; ++k) out[12 * j + 3 * c + k] = d.virtual_rates[c](k, j);
+                 }});
+    scalar("kinetic_energy", [](const Model&, const Data& d) { return kinetic_energy(d); });
+    scalar("potential_energy", [](const Model& m, const Data& d) { return potential_energy(m, d); });
+    scalar("mechanical_power", [](const Model& m, const Data& d) { return mechanical_power(m, d); });
+    return t;
+  }();
+  return table;
+}
+
+size_t size_of(const std::vector<size_t>& shape) {
+  size_t n = 1;
+  for (size_t s : shape) n *= s;
+  return n;
+}
+
+// Evaluates every sample; returns the named arrays and, when a sample fails,
+// (index, leg, reason) of the first failure (the arrays are then incomplete).
+nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd) {
+  const size_t n = q.shape(0);
+  if (qd.shape(0) != n || qdd.shape(0) != n) {
+    throw std::invalid_argument("q, qd and qdd must have the same number of samples");
+  }
+  const auto& table = outputs();
+  std::vector<double*> buffers;
+  nb::dict result;
+  for (const Output& o : table) {
+    const size_t count = n * size_of(o.shape);
+    double* buffer = new double[count > 0 ? count : 1];
+    nb::capsule owner(buffer, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+    std::vector<size_t> shape{n};
+    shape.insert(shape.end(), o.shape.begin(), o.shape.end());
+    result[o.name] = nb::ndarray<nb::numpy, double>(buffer, shape.size(), shape.data(), owner);
+    buffers.push_back(buffer);
+  }
+
+  nb::object failure = nb::none();
+  size_t failed_index = 0;
+  Status status = Status::ok;
+  int failed_leg = -1;
+  {
+    nb::gil_scoped_release release;
+    Data data(model);
+    const double* pq = q.data();
+    const double* pqd = qd.data();
+    const double* pqdd = qdd.data();
+    for (size_t s = 0; s < n; ++s) {
+      status = evaluate(model, data, Eigen::Map<const Vec3>(pq + 3 * s), Eigen::Map<const Vec3>(pqd + 3 * s),
+                        Eigen::Map<const Vec3>(pqdd + 3 * s));
+      if (status != Status::ok) {
+        failed_index = s;
+        failed_leg = data.failed_leg;
+        break;
+      }
+      for (size_t f = 0; f < table.size(); ++f) {
+        table[f].write(model, data, buffers[f] + s * size_of(table[f].shape));
+      }
+    }
+  }
+  if (status != Status::ok) {
+    const std::string leg = failed_leg >= 0 ? std::string(1, kLegNames[failed_leg]) : std::string();
+    failure = nb::make_tuple(failed_index, leg, std::string(describe(status)));
+  }
+  return nb::make_tuple(result, failure);
+}
+
+}  // namespace
+
+NB_MODULE(_core, m) {
+  m.doc() = "paradyn's C++ core: the inverse model of the 3-DOF parallel robot with prismatic actuators.";
+
+  nb::class_<Parameters>(m, "Parameters", "Dimensions (m), masses (kg) and inertias (kg m^2); None takes the default.")
+      .def(nb::init<>())
+      .def_rw("gravity", &Parameters::gravity)
+      .def_rw("platform_edge", &Parameters::platform_edge)
+      .def_rw("passive_link_length", &Parameters::passive_link_length)
+      .def_rw("cylinder_length", &Parameters::cylinder_length)
+      .def_rw("piston_length", &Parameters::piston_length)
+      .def_rw("cylinder_offset", &Parameters::cylinder_offset)
+      .def_rw("base_offset", &Parameters::base_offset)
+      .def_rw("base_radius", &Parameters::base_radius, nb::arg().none())
+      .def_rw("passive_link_mass", &Parameters::passive_link_mass)
+      .def_rw("cylinder_mass", &Parameters::cylinder_mass)
+      .def_rw("cylinder_com", &Parameters::cylinder_com, nb::arg().none())
+      .def_rw("cylinder_inertia_transverse", &Parameters::cylinder_inertia_transverse, nb::arg().none())
+      .def_rw("cylinder_inertia_axial", &Parameters::cylinder_inertia_axial)
+      .def_rw("piston_mass", &Parameters::piston_mass)
+      .def_rw("piston_com", &Parameters::piston_com, nb::arg().none())
+      .def_rw("piston_inertia_transverse", &Parameters::piston_inertia_transverse, nb::arg().none())
+      .def_rw("piston_inertia_axial", &Parameters::piston_inertia_axial)
+      .def_rw("platform_mass", &Parameters::platform_mass)
+      .def_rw("platform_com", &Parameters::platform_com)
+      .def_rw("platform_inertia", &Parameters::platform_inertia, nb::arg().none());
+
+  nb::class_<Model>(m, "Model", "Validated parameters with every default resolved (immutable).")
+      .def(nb::init<const Parameters&>(), "parameters"_a,
+           "Raises ValueError naming the offending key, e.g. 'cylinder.mass must be positive (got -1)'.")
+      .def_prop_ro("parameters", &Model::parameters, "The parameters as given.")
+      .def_prop_ro("base_radius", &Model::base_radius, "l0 (m)")
+      .def_prop_ro("platform_radius", &Model::platform_radius, "l4 = l / sqrt(3) (m)")
+      .def_prop_ro("home_height", &Model::home_height, "l1 + l6 (m)")
+      .def_prop_ro("cylinder_com", [](const Model& model) { return model.cylinder().com; })
+      .def_prop_ro("cylinder_inertia_transverse", [](const Model& model) { return model.cylinder().inertia_transverse; })
+      .def_prop_ro("piston_com", [](const Model& model) { return model.piston().com; })
+      .def_prop_ro("piston_inertia_transverse", [](const Model& model) { return model.piston().inertia_transverse; })
+      .def_prop_ro("platform_inertia", &Model::platform_inertia)
+      .def("home_elevation", &Model::home_elevation, "leg"_a, "beta_i of active leg 0, 1, 2 (rad)");
+
+  m.def("evaluate_batch", &evaluate_batch, "model"_a, "q"_a, "qd"_a, "qdd"_a,
+        "Evaluate N samples; returns (dict of arrays with a leading sample axis, failure or None).");
+}
