@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.18)
 project(paradyn_python LANGUAGES CXX)
 
-find_package(Python 3.9 COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(Python 3.11 COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(nanobind CONFIG REQUIRED)
 
 set(PARADYN_BUILD_TESTS OFF CACHE BOOL "" FORCE)

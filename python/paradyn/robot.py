@@ -135,7 +135,7 @@ class Robot:
         try:
             return cls(**config.robot)
         except ConfigError as error:
-            raise ConfigError(f"{config.source}: {error}") from None
+            raise ConfigError(f"{path}: {error}") from None
 
     @property
     def model(self) -> _core.Model:

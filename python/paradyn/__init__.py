@@ -1,0 +1,30 @@
+"""paradyn: kinematics and dynamics of the 3-DOF parallel robot with prismatic
+actuators (Zhang & Staicu).
+
+Give the robot's dimensions and masses and a motion of the platform; get, at
+every instant, every joint's position, velocity and acceleration, the
+Jacobian, and the three actuator strokes, forces and powers.
+"""
+
+from .config import Config, load_config
+from .errors import ConfigError, MotionError, ParadynError, PoseError
+from .motion import Motion, cosine_motion, motion_from_arrays, read_motion_csv
+from .robot import OUTPUTS, Results, Robot
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "OUTPUTS",
+    "Config",
+    "ConfigError",
+    "Motion",
+    "MotionError",
+    "ParadynError",
+    "PoseError",
+    "Results",
+    "Robot",
+    "cosine_motion",
+    "load_config",
+    "motion_from_arrays",
+    "read_motion_csv",
+]

@@ -1,0 +1,35 @@
+"""User-facing errors of paradyn.
+
+Every error raised for bad user input derives from :class:`ParadynError` and
+its ``str()`` is a single line that says where the problem is (file, line,
+key) and what was expected, so a command-line front end can print it as is
+instead of a traceback.
+"""
+
+
+class ParadynError(Exception):
+    """Base of paradyn's user-facing errors; ``str()`` is one line."""
+
+
+class ConfigError(ParadynError, ValueError):
+    """A bad configuration file, key or value.
+
+    The message starts with the file path and names the dotted TOML key,
+    e.g. ``config.toml: cylinder.mass: expected a number, got string "abc"``.
+    """
+
+
+class MotionError(ParadynError, ValueError):
+    """A bad motion: a malformed CSV file or inconsistent arrays.
+
+    The message names the file and line (or the array) and, where relevant,
+    the column and the time of the offending sample.
+    """
+
+
+class PoseError(ParadynError, ValueError):
+    """A pose the legs cannot take: a degenerate leg axis, a singular Hooke
+    joint or a singular Jacobian. The message names the sample's time and,
+    where one is at fault, the leg, e.g.
+    ``t = 1.5 s (sample 150), leg B: Hooke joint singular (...)``.
+    """
