@@ -1,8 +1,11 @@
 // Python bindings of the paradyn core: Parameters, Model, and the batch
 // evaluation of the inverse model over N samples. No math here.
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <functional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nanobind/eigen/dense.h>
@@ -21,12 +24,20 @@ namespace {
 
 using Samples = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
 
-// One named output: its shape after the sample axis and how to fill one
-// sample's values, in C order, from an evaluated Data.
+// One evaluated sample, as the output table reads it.
+struct Sample {
+  const Model& model;
+  const Data& data;
+  const Reactions& reactions;
+};
+
+// One named output: its shape after the sample axis, whether it needs the
+// Newton-Euler reactions, and how to fill one sample's values in C order.
 struct Output {
   const char* name;
   std::vector<size_t> shape;
-  std::function<void(const Model&, const Data&, double*)> write;
+  std::function<void(const Sample&, double*)> write;
+  bool reactions = false;
 };
 
 void put(double* out, const Vec3& v) { std::memcpy(out, v.data(), 3 * sizeof(double)); }
@@ -38,22 +49,32 @@ void put(double* out, const Mat3& m) {
 // Per-leg vectors (leg, xyz) of the active legs.
 template <typename Get>
 Output per_leg(const char* name, Get get) {
-  return {name, {3, 3}, [get](const Model& m, const Data& d, double* out) {
-            for (int i = 0; i < kActiveLegs; ++i) put(out + 3 * i, get(m, d, i));
+  return {name, {3, 3}, [get](const Sample& s, double* out) {
+            for (int i = 0; i < kActiveLegs; ++i) put(out + 3 * i, get(s.model, s.data, i));
           }};
+}
+
+// Reactions of the Newton-Euler method: per active leg (leg, xyz) or one vector.
+Output per_leg_reaction(const char* name, const std::array<Vec3, kActiveLegs> Reactions::*member) {
+  return {name, {3, 3}, [member](const Sample& s, double* out) {
+            for (int i = 0; i < kActiveLegs; ++i) put(out + 3 * i, (s.reactions.*member)[i]);
+          }, true};
+}
+Output reaction(const char* name, const Vec3 Reactions::*member) {
+  return {name, {3}, [member](const Sample& s, double* out) { put(out, s.reactions.*member); }, true};
 }
 
 const std::vector<Output>& outputs() {
   static const std::vector<Output> table = [] {
     std::vector<Output> t;
     const auto scalar = [&t](const char* name, std::function<double(const Model&, const Data&)> get) {
-      t.push_back({name, {}, [get](const Model& m, const Data& d, double* out) { *out = get(m, d); }});
+      t.push_back({name, {}, [get](const Sample& s, double* out) { *out = get(s.model, s.data); }});
     };
     const auto vector = [&t](const char* name, std::function<Vec3(const Data&)> get) {
-      t.push_back({name, {3}, [get](const Model&, const Data& d, double* out) { put(out, get(d)); }});
+      t.push_back({name, {3}, [get](const Sample& s, double* out) { put(out, get(s.data)); }});
     };
     const auto matrix = [&t](const char* name, std::function<Mat3(const Data&)> get) {
-      t.push_back({name, {3, 3}, [get](const Model&, const Data& d, double* out) { put(out, get(d)); }});
+      t.push_back({name, {3, 3}, [get](const Sample& s, double* out) { put(out, get(s.data)); }});
     };
     const auto leg_joint = [](int k) {
       return [k](const Data& d) { return Vec3(d.leg[0].rate(k), d.leg[1].rate(k), d.leg[2].rate(k)); };
@@ -99,21 +120,34 @@ const std::vector<Output>& outputs() {
     t.push_back(per_leg("cross_epsilon", [](const Model&, const Data& d, int i) { return d.leg[i].epsilon[0]; }));
     t.push_back(per_leg("leg_omega", [](const Model&, const Data& d, int i) { return d.leg[i].omega[2]; }));
     t.push_back(per_leg("leg_epsilon", [](const Model&, const Data& d, int i) { return d.leg[i].epsilon[2]; }));
-    t.push_back({"cross_rotation", {3, 3, 3}, [](const Model&, const Data& d, double* out) {
-                   for (int i = 0; i < kActiveLegs; ++i) put(out + 9 * i, d.cross_rotation[i]);
+    t.push_back({"cross_rotation", {3, 3, 3}, [](const Sample& s, double* out) {
+                   for (int i = 0; i < kActiveLegs; ++i) put(out + 9 * i, s.data.cross_rotation[i]);
                  }});
-    t.push_back({"leg_rotation", {3, 3, 3}, [](const Model&, const Data& d, double* out) {
-                   for (int i = 0; i < kActiveLegs; ++i) put(out + 9 * i, d.leg_rotation[i]);
+    t.push_back({"leg_rotation", {3, 3, 3}, [](const Sample& s, double* out) {
+                   for (int i = 0; i < kActiveLegs; ++i) put(out + 9 * i, s.data.leg_rotation[i]);
                  }});
     // Virtual velocities, eq. (16): [actuator j, leg joint k] for legs A, B, C, D.
-    t.push_back({"virtual_rates", {3, 4, 3}, [](const Model&, const Data& d, double* out) {
+    t.push_back({"virtual_rates", {3, 4, 3}, [](const Sample& s, double* out) {
                    for (int j = 0; j < 3; ++j)
                      for (int c = 0; c < kLegs; ++c)
-                       for (int k = 0; k < 3; ++k) out[12 * j + 3 * c + k] = d.virtual_rates[c](k, j);
+                       for (int k = 0; k < 3; ++k) out[12 * j + 3 * c + k] = s.data.virtual_rates[c](k, j);
                  }});
     scalar("kinetic_energy", [](const Model&, const Data& d) { return kinetic_energy(d); });
     scalar("potential_energy", [](const Model& m, const Data& d) { return potential_energy(m, d); });
     scalar("mechanical_power", [](const Model& m, const Data& d) { return mechanical_power(m, d); });
+
+    t.push_back(per_leg_reaction("ball_force", &Reactions::ball_force));
+    t.push_back(per_leg_reaction("prismatic_force", &Reactions::prismatic_force));
+    t.push_back(per_leg_reaction("prismatic_moment", &Reactions::prismatic_moment));
+    t.push_back(per_leg_reaction("hooke_force", &Reactions::hooke_force));
+    t.push_back(per_leg_reaction("hooke_moment", &Reactions::hooke_moment));
+    t.push_back(reaction("passive_prismatic_force", &Reactions::passive_prismatic_force));
+    t.push_back(reaction("passive_prismatic_moment", &Reactions::passive_prismatic_moment));
+    t.push_back(reaction("platform_hooke_force", &Reactions::platform_hooke_force));
+    t.push_back(reaction("platform_hooke_moment", &Reactions::platform_hooke_moment));
+    t.push_back({"newton_euler_residual", {}, [](const Sample& s, double* out) {
+                   *out = newton_euler_residual(s.model, s.data, s.reactions);
+                 }, true});
     return t;
   }();
   return table;
@@ -125,54 +159,92 @@ size_t size_of(const std::vector<size_t>& shape) {
   return n;
 }
 
-// Evaluates every sample; returns the named arrays and, when a sample fails,
-// (index, leg, reason) of the first failure (the arrays are then incomplete).
-nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd) {
+struct Failure {
+  size_t index = SIZE_MAX;
+  int leg = -1;
+  Status status = Status::ok;
+};
+
+// Evaluates samples [begin, end) into the output buffers; stops at the first
+// failure. With Newton-Euler, the actuator forces and powers are that method's.
+Failure evaluate_range(const Model& model, const double* q, const double* qd, const double* qdd, size_t begin,
+                       size_t end, bool newton, const std::vector<const Output*>& fields,
+                       const std::vector<double*>& buffers) {
+  Data data(model);
+  Reactions reactions{};
+  const Sample sample{model, data, reactions};
+  for (size_t s = begin; s < end; ++s) {
+    Status status = evaluate(model, data, Eigen::Map<const Vec3>(q + 3 * s), Eigen::Map<const Vec3>(qd + 3 * s),
+                             Eigen::Map<const Vec3>(qdd + 3 * s));
+    if (status == Status::ok && newton) {
+      status = newton_euler(model, data, reactions);
+      data.force = reactions.actuator_force;
+      data.power = data.force.cwiseProduct(data.stroke_rate);
+    }
+    if (status != Status::ok) return {s, data.failed_leg, status};
+    for (size_t f = 0; f < fields.size(); ++f) {
+      fields[f]->write(sample, buffers[f] + s * size_of(fields[f]->shape));
+    }
+  }
+  return {};
+}
+
+// Evaluates every sample, split over `threads` threads (0: all cores); returns
+// the named arrays and, when a sample fails, (index, leg, reason) of the
+// first failure (the arrays are then incomplete).
+nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd, const std::string& method,
+                         unsigned threads) {
   const size_t n = q.shape(0);
   if (qd.shape(0) != n || qdd.shape(0) != n) {
     throw std::invalid_argument("q, qd and qdd must have the same number of samples");
   }
-  const auto& table = outputs();
+  if (method != "virtual_powers" && method != "newton_euler") {
+    throw std::invalid_argument("method must be 'virtual_powers' or 'newton_euler', got '" + method + "'");
+  }
+  const bool newton = method == "newton_euler";
+  std::vector<const Output*> fields;
   std::vector<double*> buffers;
   nb::dict result;
-  for (const Output& o : table) {
+  for (const Output& o : outputs()) {
+    if (o.reactions && !newton) continue;
     const size_t count = n * size_of(o.shape);
     double* buffer = new double[count > 0 ? count : 1];
     nb::capsule owner(buffer, [](void* p) noexcept { delete[] static_cast<double*>(p); });
     std::vector<size_t> shape{n};
     shape.insert(shape.end(), o.shape.begin(), o.shape.end());
     result[o.name] = nb::ndarray<nb::numpy, double>(buffer, shape.size(), shape.data(), owner);
+    fields.push_back(&o);
     buffers.push_back(buffer);
   }
 
-  nb::object failure = nb::none();
-  size_t failed_index = 0;
-  Status status = Status::ok;
-  int failed_leg = -1;
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<size_t>(threads, std::max<size_t>(n / 256, 1)));
+  std::vector<Failure> failures(threads);
   {
     nb::gil_scoped_release release;
-    Data data(model);
-    const double* pq = q.data();
-    const double* pqd = qd.data();
-    const double* pqdd = qdd.data();
-    for (size_t s = 0; s < n; ++s) {
-      status = evaluate(model, data, Eigen::Map<const Vec3>(pq + 3 * s), Eigen::Map<const Vec3>(pqd + 3 * s),
-                        Eigen::Map<const Vec3>(pqdd + 3 * s));
-      if (status != Status::ok) {
-        failed_index = s;
-        failed_leg = data.failed_leg;
-        break;
-      }
-      for (size_t f = 0; f < table.size(); ++f) {
-        table[f].write(model, data, buffers[f] + s * size_of(table[f].shape));
+    std::vector<std::thread> workers;
+    for (unsigned w = 0; w < threads; ++w) {
+      const size_t begin = n * w / threads;
+      const size_t end = n * (w + 1) / threads;
+      const auto work = [&, w, begin, end] {
+        failures[w] = evaluate_range(model, q.data(), qd.data(), qdd.data(), begin, end, newton, fields, buffers);
+      };
+      if (w + 1 == threads) {
+        work();  // the calling thread takes the last share
+      } else {
+        workers.emplace_back(work);
       }
     }
+    for (std::thread& worker : workers) worker.join();
   }
-  if (status != Status::ok) {
-    const std::string leg = failed_leg >= 0 ? std::string(1, kLegNames[failed_leg]) : std::string();
-    failure = nb::make_tuple(failed_index, leg, std::string(describe(status)));
+  // Shares are in sample order: the first failing share holds the first failure.
+  for (const Failure& f : failures) {
+    if (f.status != Status::ok) {
+      const std::string leg = f.leg >= 0 ? std::string(1, kLegNames[f.leg]) : std::string();
+      return nb::make_tuple(result, nb::make_tuple(f.index, leg, std::string(describe(f.status))));
+    }
   }
-  return nb::make_tuple(result, failure);
+  return nb::make_tuple(result, nb::none());
 }
 
 }  // namespace
@@ -217,6 +289,8 @@ NB_MODULE(_core, m) {
       .def_prop_ro("platform_inertia", &Model::platform_inertia)
       .def("home_elevation", &Model::home_elevation, "leg"_a, "beta_i of active leg 0, 1, 2 (rad)");
 
-  m.def("evaluate_batch", &evaluate_batch, "model"_a, "q"_a, "qd"_a, "qdd"_a,
-        "Evaluate N samples; returns (dict of arrays with a leading sample axis, failure or None).");
+  m.def("evaluate_batch", &evaluate_batch, "model"_a, "q"_a, "qd"_a, "qdd"_a, "method"_a = "virtual_powers",
+        "threads"_a = 0,
+        "Evaluate N samples over `threads` threads (0: all cores); returns (dict of arrays with a leading "
+        "sample axis, failure as (index, leg, reason) or None).");
 }

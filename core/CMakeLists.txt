@@ -30,6 +30,7 @@ add_library(paradyn
   src/inverse_dynamics.cpp
   src/evaluate.cpp
   src/energy.cpp
+  src/newton_euler.cpp
 )
 add_library(paradyn::paradyn ALIAS paradyn)
 target_include_directories(paradyn PUBLIC
@@ -49,6 +50,7 @@ if(PARADYN_BUILD_TESTS)
     tests/test_model.cpp
     tests/test_kinematics.cpp
     tests/test_dynamics.cpp
+    tests/test_newton_euler.cpp
   )
   target_link_libraries(paradyn_tests PRIVATE paradyn GTest::gtest_main)
   include(GoogleTest)

@@ -1,4 +1,4 @@
-"""paradyn's actuator forces against the same mechanism built in Pinocchio
+"""paradyn's actuator forces (both methods) and ball-joint forces against the same mechanism built in Pinocchio
 (tests/pinocchio_reference.py: a tree with the ball joints cut and closed by
 point constraints), on the paper's example and on random robots and motions."""
 
@@ -14,10 +14,14 @@ RELATIVE = 1e-9
 
 def assert_agrees(robot, params, q, qd, qdd):
     ours = robot.evaluate(q, qd, qdd)
+    newton = robot.evaluate(q, qd, qdd, method="newton_euler")
     for s in range(len(q)):
         ref = pinocchio_inverse_dynamics(params, q[s], qd[s], qdd[s])
         scale = max(1.0, np.abs(ref["force"]).max())
         np.testing.assert_allclose(ours.force[s], ref["force"], rtol=0, atol=RELATIVE * scale)
+        np.testing.assert_allclose(newton.force[s], ref["force"], rtol=0, atol=RELATIVE * scale)
+        ball_scale = max(1.0, np.abs(ref["ball_force"]).max())
+        np.testing.assert_allclose(newton.ball_force[s], ref["ball_force"], rtol=0, atol=RELATIVE * ball_scale)
         np.testing.assert_allclose(ours.stroke[s], ref["stroke"], rtol=0, atol=1e-12)
         np.testing.assert_allclose(ours.stroke_rate[s], ref["stroke_rate"], rtol=0, atol=1e-11)
         np.testing.assert_allclose(ours.stroke_accel[s], ref["stroke_accel"], rtol=0, atol=1e-10)

@@ -9,12 +9,14 @@ Jacobian, and the three actuator strokes, forces and powers.
 from .config import Config, load_config
 from .errors import ConfigError, MotionError, ParadynError, PoseError
 from .motion import Motion, cosine_motion, motion_from_arrays, read_motion_csv
-from .robot import OUTPUTS, Results, Robot
+from .robot import METHODS, OUTPUTS, REACTIONS, Results, Robot
 
 __version__ = "0.1.0"
 
 __all__ = [
+    "METHODS",
     "OUTPUTS",
+    "REACTIONS",
     "Config",
     "ConfigError",
     "Motion",

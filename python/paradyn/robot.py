@@ -60,6 +60,23 @@ OUTPUTS: dict[str, tuple[str, str, str]] = {
     "mechanical_power": ("()", "W", "d/dt (kinetic + potential); equals the sum of the powers"),
 }
 
+# Joint reactions, with method="newton_euler" only. Each is what the first-named
+# body applies to the second, in base axes; moments about the point named.
+REACTIONS: dict[str, tuple[str, str, str]] = {
+    "ball_force": ("(leg, 3)", "N", "on the platform by the piston, at A4"),
+    "prismatic_force": ("(leg, 3)", "N", "on the piston by the cylinder; along n it is the actuator force"),
+    "prismatic_moment": ("(leg, 3)", "N m", "on the piston by the cylinder, about A3"),
+    "hooke_force": ("(leg, 3)", "N", "on the cylinder by the base, through the cross"),
+    "hooke_moment": ("(leg, 3)", "N m", "on the cylinder by the base, about A1; none along either Hooke axis"),
+    "passive_prismatic_force": ("(3,)", "N", "on link 1 by the base; horizontal (none along z)"),
+    "passive_prismatic_moment": ("(3,)", "N m", "on link 1 by the base, about D1"),
+    "platform_hooke_force": ("(3,)", "N", "on the platform by link 1, at G"),
+    "platform_hooke_moment": ("(3,)", "N m", "on the platform by link 1, about G; none along x0 nor the platform's y"),
+    "newton_euler_residual": ("()", "N, N m", "largest residual of the eight bodies' Newton-Euler equations"),
+}
+
+METHODS = ("virtual_powers", "newton_euler")
+
 
 class Results(Mapping):
     """Named arrays of one evaluation, by key (``res["force"]``) or attribute
@@ -152,7 +169,7 @@ class Robot:
         """l0 (m), given or derived from beta."""
         return self._model.base_radius
 
-    def evaluate(self, q, qd, qdd, t=None) -> Results:
+    def evaluate(self, q, qd, qdd, t=None, *, method="virtual_powers", threads=None) -> Results:
         """Inverse kinematics and dynamics of N samples.
 
         Parameters
@@ -162,11 +179,19 @@ class Robot:
             and second time derivatives.
         t : array_like, shape (N,), optional
             Sample times (s), used to name a failing sample; default ``0..N-1``.
+        method : {"virtual_powers", "newton_euler"}
+            The inverse-dynamics method: the paper's virtual powers, eq.
+            (19)-(21), or Newton-Euler body by body, which also gives every
+            joint's reaction (see :data:`REACTIONS`).
+        threads : int, optional
+            Threads to split the samples over; default all cores. The results
+            do not depend on it.
 
         Returns
         -------
         Results
-            Named arrays with a leading axis of length N (see :data:`OUTPUTS`).
+            Named arrays with a leading axis of length N (see :data:`OUTPUTS`,
+            and :data:`REACTIONS` with Newton-Euler).
 
         Raises
         ------
@@ -180,21 +205,27 @@ class Robot:
         t = np.arange(len(q), dtype=np.float64) if t is None else np.asarray(t, dtype=np.float64)
         if t.shape != (len(q),):
             raise MotionError(f"t: expected shape ({len(q)},), got {t.shape}")
-        arrays, failure = _core.evaluate_batch(self._model, q, qd, qdd)
+        if method not in METHODS:
+            raise ValueError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
+        if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int) or threads < 1):
+            raise ValueError(f"threads: expected a positive integer, got {threads!r}")
+        arrays, failure = _core.evaluate_batch(self._model, q, qd, qdd, method, threads or 0)
         if failure is not None:
             index, leg, reason = failure
             where = f"t = {t[index]:.6g} s (sample {index})" + (f", leg {leg}" if leg else "")
             raise PoseError(f"{where}: {reason}")
         return Results({"t": t, "q": q, "qd": qd, "qdd": qdd, **arrays})
 
-    def evaluate_one(self, q, qd, qdd) -> Results:
+    def evaluate_one(self, q, qd, qdd, *, method="virtual_powers") -> Results:
         """One sample: ``q, qd, qdd`` of shape (3,); arrays without a sample axis."""
-        batch = self.evaluate(np.reshape(q, (1, 3)), np.reshape(qd, (1, 3)), np.reshape(qdd, (1, 3)))
+        one = [_samples(name, np.reshape(np.asarray(v, dtype=np.float64), (1, -1)))
+               for name, v in (("q", q), ("qd", qd), ("qdd", qdd))]
+        batch = self.evaluate(*one, method=method, threads=1)
         return Results({name: value[0] for name, value in batch.items()})
 
-    def run(self, motion: Motion) -> Results:
-        """Evaluate a :class:`Motion` (``t``, ``q``, ``qd``, ``qdd``)."""
-        return self.evaluate(motion.q, motion.qd, motion.qdd, t=motion.t)
+    def run(self, motion: Motion, *, method="virtual_powers", threads=None) -> Results:
+        """Evaluate a :class:`Motion` (``t``, ``q``, ``qd``, ``qdd``); see :meth:`evaluate`."""
+        return self.evaluate(motion.q, motion.qd, motion.qdd, t=motion.t, method=method, threads=threads)
 
 
 def _parameter_value(name: str, value):

@@ -6,3 +6,4 @@
 #include "paradyn/data.hpp"
 #include "paradyn/energy.hpp"
 #include "paradyn/model.hpp"
+#include "paradyn/newton_euler.hpp"
