@@ -31,6 +31,7 @@ add_library(paradyn
   src/evaluate.cpp
   src/energy.cpp
   src/newton_euler.cpp
+  src/diagnostics.cpp
 )
 add_library(paradyn::paradyn ALIAS paradyn)
 target_include_directories(paradyn PUBLIC
@@ -51,6 +52,7 @@ if(PARADYN_BUILD_TESTS)
     tests/test_kinematics.cpp
     tests/test_dynamics.cpp
     tests/test_newton_euler.cpp
+    tests/test_diagnostics.cpp
   )
   target_link_libraries(paradyn_tests PRIVATE paradyn GTest::gtest_main)
   include(GoogleTest)

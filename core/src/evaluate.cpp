@@ -10,6 +10,9 @@ Status evaluate(const Model& model, Data& data, const Vec3& q, const Vec3& qd, c
   if (status != Status::ok) return status;
   virtual_velocities(model, data);
   inverse_dynamics(model, data);
+  // Finite inputs can still overflow (a huge rate squared): never pass an
+  // infinity or a NaN on as a result.
+  if (!data.power.allFinite() || !data.stroke_accel.allFinite()) return Status::non_finite_result;
   return Status::ok;
 }
 

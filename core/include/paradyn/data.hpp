@@ -16,6 +16,7 @@ enum class Status : std::uint8_t {
   degenerate_leg,        // ball joint on the base joint: the leg axis is undefined
   singular_hooke_joint,  // leg axis along the Hooke joint's first axis e_i
   singular_jacobian,     // the strokes do not determine the platform's motion
+  non_finite_result,     // finite inputs overflowed to a NaN or an infinity
 };
 
 // One line of English for a Status, e.g. "Hooke joint singular".

@@ -4,6 +4,7 @@
 
 #include "paradyn/algorithms.hpp"
 #include "paradyn/data.hpp"
+#include "paradyn/diagnostics.hpp"
 #include "paradyn/energy.hpp"
 #include "paradyn/model.hpp"
 #include "paradyn/newton_euler.hpp"
