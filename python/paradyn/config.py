@@ -96,6 +96,8 @@ _COSINE_KEYS = (
     "z_amplitude", "alpha1_amplitude", "alpha2_amplitude", "period", "duration", "samples",
 )
 _TRAJECTORY_KEYS = ("kind", *_COSINE_KEYS, "file")
+# About 3 kB of results per sample: a million samples is already 3 GB.
+_MAX_SAMPLES = 1_000_000
 
 
 @dataclass(frozen=True)
@@ -117,7 +119,7 @@ class Trajectory:
     duration : float
         End time of the samples, s.
     samples : int
-        Number of samples, at least 2.
+        Number of samples, from 2 to 1,000,000.
     file : pathlib.Path or None
         Motion CSV file (absolute path) when ``kind == "csv"``, else None.
 
@@ -275,6 +277,8 @@ def _trajectory(table, base_dir):
             raise _Invalid(f"trajectory.samples: expected an integer, got {_describe(samples)}")
         if samples < 2:
             raise _Invalid(f"trajectory.samples: must be at least 2, got {samples}")
+        if samples > _MAX_SAMPLES:
+            raise _Invalid(f"trajectory.samples: must be at most {_MAX_SAMPLES}, got {samples}")
         values["samples"] = samples
     return Trajectory(kind="cosine", **values)
 
