@@ -28,6 +28,7 @@ using Samples = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::de
 struct Sample {
   const Model& model;
   const Data& data;
+  const Diagnostics& diagnostics;
   const Reactions& reactions;
 };
 
@@ -132,6 +133,12 @@ const std::vector<Output>& outputs() {
                      for (int c = 0; c < kLegs; ++c)
                        for (int k = 0; k < 3; ++k) out[12 * j + 3 * c + k] = s.data.virtual_rates[c](k, j);
                  }});
+    // Diagnostics: closeness to singularities and the angles joint limits bound.
+    t.push_back({"jacobian_cond", {}, [](const Sample& s, double* out) { *out = s.diagnostics.jacobian_condition; }});
+    t.push_back({"leg_cond", {3}, [](const Sample& s, double* out) { put(out, s.diagnostics.leg_condition); }});
+    t.push_back({"hooke_angle", {3}, [](const Sample& s, double* out) { put(out, s.diagnostics.hooke_angle); }});
+    t.push_back({"ball_angle", {3}, [](const Sample& s, double* out) { put(out, s.diagnostics.ball_angle); }});
+    t.push_back({"platform_tilt", {}, [](const Sample& s, double* out) { *out = s.diagnostics.platform_tilt; }});
     scalar("kinetic_energy", [](const Model&, const Data& d) { return kinetic_energy(d); });
     scalar("potential_energy", [](const Model& m, const Data& d) { return potential_energy(m, d); });
     scalar("mechanical_power", [](const Model& m, const Data& d) { return mechanical_power(m, d); });
@@ -171,8 +178,9 @@ Failure evaluate_range(const Model& model, const double* q, const double* qd, co
                        size_t end, bool newton, const std::vector<const Output*>& fields,
                        const std::vector<double*>& buffers) {
   Data data(model);
+  Diagnostics diag;
   Reactions reactions{};
-  const Sample sample{model, data, reactions};
+  const Sample sample{model, data, diag, reactions};
   for (size_t s = begin; s < end; ++s) {
     Status status = evaluate(model, data, Eigen::Map<const Vec3>(q + 3 * s), Eigen::Map<const Vec3>(qd + 3 * s),
                              Eigen::Map<const Vec3>(qdd + 3 * s));
@@ -182,6 +190,7 @@ Failure evaluate_range(const Model& model, const double* q, const double* qd, co
       data.power = data.force.cwiseProduct(data.stroke_rate);
     }
     if (status != Status::ok) return {s, data.failed_leg, status};
+    diagnostics(model, data, diag);
     for (size_t f = 0; f < fields.size(); ++f) {
       fields[f]->write(sample, buffers[f] + s * size_of(fields[f]->shape));
     }

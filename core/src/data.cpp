@@ -10,6 +10,8 @@ const char* describe(Status status) {
     case Status::singular_hooke_joint: return "Hooke joint singular (leg axis along its first axis)";
     case Status::singular_jacobian: return "Jacobian singular (strokes do not fix the platform)";
     case Status::non_finite_result: return "result not finite (inputs too large)";
+    case Status::invalid_stroke: return "stroke NaN, infinite, or not longer than -(l3 + l5)";
+    case Status::no_convergence: return "forward kinematics did not converge";
   }
   return "unknown status";
 }
@@ -40,6 +42,7 @@ Data::Data(const Model& /*model*/) {
     leg_axis[i].setZero();
     cross_rotation[i].setIdentity();
     leg_rotation[i].setIdentity();
+    leg_system[i].setZero();
     leg_system_inverse[i].setZero();
   }
   for (int c = 0; c < kLegs; ++c) {

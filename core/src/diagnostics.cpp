@@ -15,17 +15,19 @@ double largest_eigenvalue(const Mat3& symmetric) {
   return solver.eigenvalues()(2);
 }
 
+// sigma_max(A) / sigma_min(A) = sigma_max(A) sigma_max(A^-1): both largest
+// eigenvalues are accurate even when A is nearly singular.
+double condition_number(const Mat3& a, const Mat3& a_inverse) {
+  return std::sqrt(largest_eigenvalue(a.transpose() * a) * largest_eigenvalue(a_inverse.transpose() * a_inverse));
+}
+
 }  // namespace
 
 void diagnostics(const Model& model, const Data& data, Diagnostics& out) {
-  // sigma_max(J) / sigma_min(J) = sigma_max(J) sigma_max(J^-1): both largest
-  // eigenvalues are accurate even when J is nearly singular.
-  const Mat3& j = data.jacobian;
-  const Mat3& j_inv = data.jacobian_inverse;
-  out.jacobian_condition =
-      std::sqrt(largest_eigenvalue(j.transpose() * j) * largest_eigenvalue(j_inv.transpose() * j_inv));
+  out.jacobian_condition = condition_number(data.jacobian, data.jacobian_inverse);
   const Vec3 normal = data.platform_rotation.col(2);
   for (int i = 0; i < kActiveLegs; ++i) {
+    out.leg_condition(i) = condition_number(data.leg_system[i], data.leg_system_inverse[i]);
     out.hooke_angle(i) = angle_between(data.leg_axis[i], model.home_axis(i));
     out.ball_angle(i) = angle_between(data.leg_axis[i], normal);
   }

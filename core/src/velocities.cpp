@@ -32,7 +32,7 @@ Status velocities(const Model& /*model*/, Data& data, const Vec3& qd) {
     // eq. (14): omega10 u1 x (A4 - A1) + omega21 u2 x (A4 - A1) + v32 n = v_A4.
     // Its determinant is |A4 - A1|^2 sin(psi), non-zero after positions().
     const Vec3 d14 = data.ball_joint[i] - c.origin[0];
-    Mat3 leg_system;
+    Mat3& leg_system = data.leg_system[i];
     leg_system << c.axis[0].cross(d14), c.axis[1].cross(d14), c.axis[2];
     data.leg_system_inverse[i] = leg_system.inverse();
     data.rate_map[i] = data.leg_system_inverse[i] * platform_point;

@@ -17,6 +17,8 @@ enum class Status : std::uint8_t {
   singular_hooke_joint,  // leg axis along the Hooke joint's first axis e_i
   singular_jacobian,     // the strokes do not determine the platform's motion
   non_finite_result,     // finite inputs overflowed to a NaN or an infinity
+  invalid_stroke,        // a stroke is NaN, infinite, or makes a leg no longer than zero
+  no_convergence,        // forward kinematics: Newton did not reach its tolerance
 };
 
 // One line of English for a Status, e.g. "Hooke joint singular".
@@ -44,7 +46,8 @@ struct Data {
   Vec3 phi21 = Vec3::Zero();
 
   // velocities() -- eq. (11)-(15)
-  std::array<Mat3, kActiveLegs> leg_system_inverse;  // inverse of the eq. (14) matrix of a leg
+  std::array<Mat3, kActiveLegs> leg_system;          // a leg's eq. (14) matrix: its tip's velocity per joint rate
+  std::array<Mat3, kActiveLegs> leg_system_inverse;
   std::array<Mat3, kLegs> rate_map;   // a leg's joint rates per platform rate (ż, α̇1, α̇2)
   Mat3 jacobian = Mat3::Zero();       // stroke rates = jacobian * qd
   Vec3 stroke_rate = Vec3::Zero();
