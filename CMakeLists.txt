@@ -9,6 +9,6 @@ find_package(nanobind CONFIG REQUIRED)
 set(PARADYN_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 add_subdirectory(core)
 
-nanobind_add_module(_core NB_STATIC bindings/paradyn_core.cpp)
+nanobind_add_module(_core NB_STATIC bindings/paradyn_core.cpp bindings/csv_format.cpp)
 target_link_libraries(_core PRIVATE paradyn::paradyn)
 install(TARGETS _core LIBRARY DESTINATION paradyn)

@@ -258,6 +258,8 @@ nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd,
 
 }  // namespace
 
+void bind_csv_format(nb::module_& m);
+
 NB_MODULE(_core, m) {
   m.doc() = "paradyn's C++ core: the inverse model of the 3-DOF parallel robot with prismatic actuators.";
 
@@ -298,6 +300,7 @@ NB_MODULE(_core, m) {
       .def_prop_ro("platform_inertia", &Model::platform_inertia)
       .def("home_elevation", &Model::home_elevation, "leg"_a, "beta_i of active leg 0, 1, 2 (rad)");
 
+  bind_csv_format(m);
   m.def("evaluate_batch", &evaluate_batch, "model"_a, "q"_a, "qd"_a, "qdd"_a, "method"_a = "virtual_powers",
         "threads"_a = 0,
         "Evaluate N samples over `threads` threads (0: all cores); returns (dict of arrays with a leading "

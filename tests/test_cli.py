@@ -106,6 +106,7 @@ def test_results_csv_holds_the_library_values_bit_for_bit(default_run, paper_res
     for i, leg in enumerate("ABC"):
         for key in ("stroke", "stroke_rate", "stroke_accel", "phi10", "phi21", "force", "power"):
             expected[f"{key}_{leg}"] = paper_results[key][:, i]
+    expected["jacobian_cond"] = paper_results.jacobian_cond
     assert set(expected) == set(read)
     for name, values in expected.items():
         assert read[name].tobytes() == np.ascontiguousarray(values).tobytes(), name
@@ -299,7 +300,7 @@ def test_help_says_what_the_tool_computes_and_writes(capsys):
 def test_run_help_explains_the_default_run_the_files_and_the_errors(capsys):
     code, out, err = run(capsys, "run", "--help")
     assert code == 0 and err == ""
-    for fragment in ("usage: paradyn run [-h] [--out DIR] [CONFIG]", "section 4", "eq. (5)",
+    for fragment in ("usage: paradyn run [-h] [--out DIR] [--reactions]", "section 4", "eq. (5)",
                      "pi/12", "301 samples", "stroke_X", "force_X", "power_X", "Figs. 3-5",
                      "--out DIR", "default: paradyn-out", "paradyn: error:", "exit code 2",
                      "python -m pydoc paradyn.config", "examples:"):

@@ -16,11 +16,11 @@ import numpy as np
 
 from . import __version__
 from .config import load_config
-from .errors import ConfigError, ParadynError, PoseError
-from .motion import cosine_motion, read_motion_csv
-from .plots import save_plots
-from .results_csv import write_results_csv
+from .errors import ConfigError, LimitError, ParadynError, PoseError
+from .limits import Limits
+from .plots import save_plots, save_reactions_plot
 from .robot import LEGS, Robot
+from .runner import MotionSource, run_to_folder
 
 DEFAULT_OUT = "paradyn-out"
 _PAPER_EXAMPLE = "the paper's example (section 4)"
@@ -78,12 +78,30 @@ Files written into DIR (created if needed; SI units):
   force.png    the three actuator forces
   stroke.png   the strokes and stroke rates
 and a summary is printed: peak force, peak power and stroke range of each
-actuator.
+actuator. results.csv ends with jacobian_cond (the Jacobian's condition
+number) and, with --on-limit warn, limit_violated (0 or 1).
 
-A run that fails (bad config, bad motion file, a pose the legs cannot take)
-prints one line "paradyn: error: ..." (exit code 2) and writes nothing: the
-files of an earlier run in DIR are kept as they were. Files are replaced
-whole, never left half-written.
+With --reactions, also (Newton-Euler method, body by body; SI units, base axes):
+  reactions.csv  t, then for X in A, B, C: ball_force_X_{x,y,z},
+                 prismatic_force_X_{x,y,z}, prismatic_moment_X_{x,y,z},
+                 hooke_force_X_{x,y,z}, hooke_moment_X_{x,y,z}; then
+                 passive_prismatic_force_{x,y,z}, passive_prismatic_moment_{x,y,z},
+                 platform_hooke_force_{x,y,z}, platform_hooke_moment_{x,y,z}
+  reactions.png  the magnitude of every reaction against time
+and a table of their peaks.
+
+Joint limits ([limits] in CONFIG: stroke_min, stroke_max, force_max,
+hooke_angle_max, ball_angle_max, platform_tilt_max) are checked at every
+sample: a violation stops the run, or with --on-limit warn (on_limit = "warn")
+is reported once per limit with its first and worst sample. A pose whose
+Jacobian or leg system has a condition number above singularity_condition
+(default 1e8) always stops the run. Long runs are evaluated and written in
+chunks, with a progress bar on a terminal (--quiet: none).
+
+A run that fails (bad config, bad motion file, a pose the legs cannot take,
+a joint limit) prints one line "paradyn: error: ..." (exit code 2) and writes
+nothing: the files of an earlier run in DIR are kept as they were. Files are
+replaced whole, never left half-written; Ctrl-C stops with exit code 130.
 """
 
 
@@ -146,71 +164,87 @@ def _parser():
     run.add_argument("config", nargs="?", metavar="CONFIG",
                      help="TOML config file (default: the paper's example)")
     run.add_argument("--out", metavar="DIR", default=DEFAULT_OUT,
-                     help=f"folder for results.csv and the plots (default: {DEFAULT_OUT})")
+                     help=f"output folder (default: {DEFAULT_OUT})")
+    run.add_argument("--reactions", action="store_true",
+                     help="also compute every joint's reaction (Newton-Euler) into reactions.csv "
+                          "and reactions.png")
+    run.add_argument("--on-limit", choices=("error", "warn"), default=None,
+                     help="when a sample passes a joint limit of the config's [limits]: stop "
+                          "(error, the default) or go on, report and flag the samples (warn)")
+    run.add_argument("--quiet", action="store_true", help="no progress bar")
     run.set_defaults(command=_run)
     return parser
 
 
 def _run(args):
-    """``paradyn run``: evaluate, then write the files and print the summary."""
+    """``paradyn run``: evaluate and write chunk by chunk, then plot and summarise."""
     config = load_config(args.config)
-    try:
-        robot = Robot(**config.robot)
-    except ConfigError as error:
-        raise ConfigError(f"{args.config}: {error}") from None  # Robot does not know the file
-    motion, source = _motion(config.trajectory, robot)
+    robot = _robot(config, args.config)
+    limits = config.limits
+    if args.on_limit is not None:
+        limits = Limits(**{**limits.__dict__, "on_limit": args.on_limit})
+    source = MotionSource(config.trajectory, robot.home_height)
     what = args.config or _PAPER_EXAMPLE
-    try:
-        results = robot.run(motion)
-    except PoseError as error:
-        raise PoseError(f"{what}: {source}: {error}") from None  # which trajectory
-
-    title = f"paradyn: {what}, {source}"
-    written = _write(pathlib.Path(args.out), results, title)
-    print(f"{title}: {len(motion.t)} samples, t = {motion.t[0]:g} .. {motion.t[-1]:g} s")
-    print()
-    print(summary_table(results))
-    print()
-    print(f"wrote {', '.join(str(path) for path in written)}")
-
-
-def _motion(trajectory, robot):
-    """The motion of a :class:`~paradyn.config.Trajectory`, and what it is."""
-    if trajectory.kind == "csv":
-        return read_motion_csv(trajectory.file), f"motion file {trajectory.file}"
-    t = np.linspace(0.0, trajectory.duration, trajectory.samples)
-    motion = cosine_motion(
-        t, home_height=robot.home_height, z_amplitude=trajectory.z_amplitude,
-        alpha1_amplitude=trajectory.alpha1_amplitude,
-        alpha2_amplitude=trajectory.alpha2_amplitude, period=trajectory.period,
-    )
-    return motion, "motion of eq. (5)"
-
-
-def _write(out, results, title):
-    """Write results.csv, then the plots, into the folder `out`; return the paths."""
+    out = pathlib.Path(args.out)
     if out.exists() and not out.is_dir():
         raise ParadynError(f"--out {out}: exists and is not a folder")
     try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise ParadynError(f"--out {out}: cannot create the folder: {error.strerror}") from None
-    csv_path = out / "results.csv"
-    try:
-        write_results_csv(csv_path, results)
-        return [csv_path, *save_plots(results, out, title=title)]
+        summary = run_to_folder(robot, source, out, limits=limits, reactions=args.reactions,
+                                progress=not args.quiet)
+        title = f"paradyn: {what}, {source.description}"
+        files = summary.files + save_plots(summary.plotted, out, title=title)
+        if args.reactions:
+            files.append(save_reactions_plot(summary.plotted, out, title=title))
+        else:
+            _remove_stale(out, ("reactions.csv", "reactions.png"))
+    except (PoseError, LimitError) as error:
+        raise type(error)(f"{what}: {source.description}: {error}") from None  # which trajectory
     except OSError as error:
         reason = error.strerror or error
         raise ParadynError(f"cannot write {error.filename or out}: {reason}") from None
 
+    t = summary.plotted["t"]
+    print(f"{title}: {summary.samples} samples, t = {t[0]:g} .. {t[-1]:g} s")
+    print()
+    print(summary_table(summary.peaks))
+    if args.reactions:
+        print()
+        print(reactions_table(summary.peaks))
+    for line in summary.limit_report:
+        print(f"paradyn: warning: {line}", file=sys.stderr)
+    print()
+    print(f"wrote {', '.join(str(path) for path in files)}")
 
-def summary_table(results):
+
+def _robot(config, path):
+    """The Robot of a loaded config; a ConfigError names the file."""
+    try:
+        return Robot(**config.robot)
+    except ConfigError as error:
+        raise ConfigError(f"{path}: {error}") from None  # Robot does not know the file
+
+
+def _motion(trajectory, robot):
+    """The motion of a :class:`~paradyn.config.Trajectory`, and what it is."""
+    source = MotionSource(trajectory, robot.home_height)
+    return source.whole(), source.description
+
+
+def _remove_stale(out, names):
+    """Remove files an earlier run left that this run does not replace."""
+    for name in names:
+        (out / name).unlink(missing_ok=True)
+
+
+def summary_table(peaks):
     """The per-actuator summary printed by ``paradyn run``.
 
     Parameters
     ----------
-    results : Results
-        Of :meth:`paradyn.Robot.run`.
+    peaks : dict
+        ``force`` and ``power`` (peak absolute values) and ``stroke_min``,
+        ``stroke_max``, each of shape (3,), as :func:`paradyn.runner.run_to_folder`
+        gathers them.
 
     Returns
     -------
@@ -220,18 +254,42 @@ def summary_table(results):
     """
     rows = [("actuator", "peak |force| (N)", "peak |power| (W)", "stroke range (m)")]
     for i, leg in enumerate(LEGS):
-        stroke = results["stroke"][:, i]
         rows.append((
             leg,
-            _fixed(np.max(np.abs(results["force"][:, i])), 2),
-            _fixed(np.max(np.abs(results["power"][:, i])), 3),
-            f"{_fixed(stroke.min(), 4)} .. {_fixed(stroke.max(), 4)}",
+            _fixed(peaks["force"][i], 2),
+            _fixed(peaks["power"][i], 3),
+            f"{_fixed(peaks['stroke_min'][i], 4)} .. {_fixed(peaks['stroke_max'][i], 4)}",
         ))
+    return _table(rows)
+
+
+def reactions_table(peaks):
+    """Peak magnitudes of the joint reactions, as ``paradyn run --reactions`` prints them."""
+    rows = [("joint", "leg A", "leg B", "leg C", "unit")]
+    for key, joint, unit in (
+        ("ball_force", "ball joint force", "N"),
+        ("prismatic_force", "prismatic joint force", "N"),
+        ("prismatic_moment", "prismatic joint moment", "N m"),
+        ("hooke_force", "base Hooke joint force", "N"),
+        ("hooke_moment", "base Hooke joint moment", "N m"),
+    ):
+        rows.append((f"peak |{joint}|", *(_fixed(v, 2) for v in peaks[key]), unit))
+    for key, joint, unit in (
+        ("passive_prismatic_force", "passive prismatic force", "N"),
+        ("passive_prismatic_moment", "passive prismatic moment", "N m"),
+        ("platform_hooke_force", "platform Hooke force", "N"),
+        ("platform_hooke_moment", "platform Hooke moment", "N m"),
+    ):
+        rows.append((f"peak |{joint}| (leg D)", _fixed(peaks[key], 2), "", "", unit))
+    return _table(rows)
+
+
+def _table(rows):
+    """Rows of cells as aligned text: the first column to the left, numbers to the right."""
     widths = [max(len(cell) for cell in column) for column in zip(*rows)]
-    # Actuator names to the left, numbers to the right.
     return "\n".join(
         "  ".join(cell.rjust(width) if j else cell.ljust(width)
-                  for j, (cell, width) in enumerate(zip(row, widths)))
+                  for j, (cell, width) in enumerate(zip(row, widths))).rstrip()
         for row in rows
     )
 

@@ -62,9 +62,10 @@ import os
 import pathlib
 import re
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 from .errors import ConfigError
+from .limits import Limits
 
 ROBOT_KEYS: dict[str, str] = {
     "gravity": "gravity",
@@ -91,13 +92,15 @@ ROBOT_KEYS: dict[str, str] = {
 """Flat robot keyword (as taken by the C++ ``Model``) -> dotted TOML key."""
 
 _FLAT_BY_DOTTED = {dotted: flat for flat, dotted in ROBOT_KEYS.items()}
-_TABLES = ("geometry", "passive_link", "cylinder", "piston", "platform", "trajectory")
+_TABLES = ("geometry", "passive_link", "cylinder", "piston", "platform", "trajectory", "limits")
+_LIMIT_KEYS = tuple(f.name for f in fields(Limits))
 _COSINE_KEYS = (
     "z_amplitude", "alpha1_amplitude", "alpha2_amplitude", "period", "duration", "samples",
 )
 _TRAJECTORY_KEYS = ("kind", *_COSINE_KEYS, "file")
-# About 3 kB of results per sample: a million samples is already 3 GB.
-_MAX_SAMPLES = 1_000_000
+# Runs are evaluated and written in chunks, so memory does not bound the
+# samples; this keeps t = linspace(...) itself within a few GB.
+_MAX_SAMPLES = 100_000_000
 
 
 @dataclass(frozen=True)
@@ -119,7 +122,7 @@ class Trajectory:
     duration : float
         End time of the samples, s.
     samples : int
-        Number of samples, from 2 to 1,000,000.
+        Number of samples, from 2 to 100,000,000.
     file : pathlib.Path or None
         Motion CSV file (absolute path) when ``kind == "csv"``, else None.
 
@@ -148,12 +151,15 @@ class Config:
         3x3 nested list of floats (``platform_inertia``). Absent keys are
         absent; the C++ ``Model`` fills the defaults, derived ones included.
     trajectory : Trajectory
+    limits : Limits
+        The ``[limits]`` table (see :mod:`paradyn.limits`).
     source : pathlib.Path or None
         Absolute path of the file read, None for the built-in example.
     """
 
     robot: dict = field(default_factory=dict)
     trajectory: Trajectory = Trajectory()
+    limits: Limits = Limits()
     source: pathlib.Path | None = None
 
 
@@ -188,10 +194,10 @@ def load_config(path=None):
     source = pathlib.Path(path).absolute()
     document = _read_toml(source, label)
     try:
-        robot, trajectory = _parse(document, source.parent)
+        robot, trajectory, limits = _parse(document, source.parent)
     except _Invalid as problem:
         raise ConfigError(f"{label}: {problem}") from None
-    return Config(robot=robot, trajectory=trajectory, source=source)
+    return Config(robot=robot, trajectory=trajectory, limits=limits, source=source)
 
 
 def _read_toml(source, label):
@@ -222,9 +228,10 @@ def _read_toml(source, label):
 
 
 def _parse(document, base_dir):
-    """Split a TOML document into flat robot keys and a Trajectory."""
+    """Split a TOML document into flat robot keys, a Trajectory and Limits."""
     robot = {}
     trajectory = Trajectory()
+    limits = Limits()
     for name, value in document.items():
         if name == "gravity":
             robot["gravity"] = _number(name, value)
@@ -234,13 +241,15 @@ def _parse(document, base_dir):
             raise _Invalid(f"{name}: expected a table, got {_describe(value)}")
         elif name == "trajectory":
             trajectory = _trajectory(value, base_dir)
+        elif name == "limits":
+            limits = _limits(value)
         else:
             for key, item in value.items():
                 dotted = f"{name}.{key}"
                 if dotted not in _FLAT_BY_DOTTED:
                     raise _Invalid(_unknown(name, key, item))
                 robot[_FLAT_BY_DOTTED[dotted]] = _robot_value(dotted, item)
-    return robot, trajectory
+    return robot, trajectory, limits
 
 
 def _robot_value(dotted, value):
@@ -281,6 +290,23 @@ def _trajectory(table, base_dir):
             raise _Invalid(f"trajectory.samples: must be at most {_MAX_SAMPLES}, got {samples}")
         values["samples"] = samples
     return Trajectory(kind="cosine", **values)
+
+
+def _limits(table):
+    values = {}
+    for key, value in table.items():
+        if key not in _LIMIT_KEYS:
+            raise _Invalid(_unknown("limits", key, value))
+        if key == "on_limit":
+            if not isinstance(value, str):
+                raise _Invalid(f'limits.on_limit: expected "error" or "warn", got {_describe(value)}')
+            values[key] = value
+        else:
+            values[key] = _number(f"limits.{key}", value)
+    try:
+        return Limits(**values)
+    except ValueError as problem:  # its message names the key
+        raise _Invalid(str(problem)) from None
 
 
 def _motion_file(table, base_dir):
@@ -346,6 +372,8 @@ def _known_names(table):
     """The names allowed in `table` ("" for the top level)."""
     if table == "trajectory":
         return _TRAJECTORY_KEYS
+    if table == "limits":
+        return _LIMIT_KEYS
     if not table:
         return ("gravity", *_TABLES)
     prefix = table + "."

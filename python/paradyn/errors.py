@@ -33,3 +33,10 @@ class PoseError(ParadynError, ValueError):
     where one is at fault, the leg, e.g.
     ``t = 1.5 s (sample 150), leg B: Hooke joint singular (...)``.
     """
+
+
+class LimitError(ParadynError, ValueError):
+    """A sample past a joint limit of the ``[limits]`` table, naming the
+    sample's time, the leg, the joint, the value and the limit, e.g.
+    ``t = 1.2 s (sample 120), leg B: stroke 0.352 m above limits.stroke_max = 0.3 m``.
+    """

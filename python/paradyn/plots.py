@@ -113,6 +113,61 @@ def save_plots(results, out_dir, *, title=None):
     return written
 
 
+# Reactions of the Newton-Euler method: (Results key, joint, line style).
+_LEG_FORCES = (("ball_force", "ball joint", "-"), ("prismatic_force", "prismatic joint", "--"),
+               ("hooke_force", "base Hooke joint", ":"))
+_LEG_MOMENTS = (("prismatic_moment", "prismatic joint", "--"), ("hooke_moment", "base Hooke joint", ":"))
+_PASSIVE_FORCES = (("passive_prismatic_force", "passive prismatic joint", "-"),
+                   ("platform_hooke_force", "platform Hooke joint", "--"))
+_PASSIVE_MOMENTS = (("passive_prismatic_moment", "passive prismatic joint", "-"),
+                    ("platform_hooke_moment", "platform Hooke joint", "--"))
+
+
+def save_reactions_plot(results, out_dir, *, title=None):
+    """Write ``reactions.png``: the magnitude of every joint reaction against time.
+
+    Four panels: the forces (N) and moments (N m) at the active legs' joints,
+    one colour per leg and one line style per joint, and those of the passive
+    leg's joints. `results` must come from ``method="newton_euler"``.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written (whole or not at all).
+    """
+    import numpy as np
+
+    figure = _figure(11.0, 7.5)
+    axes = figure.subplots(2, 2, sharex=True)
+    t = results["t"]
+    panels = (
+        (axes[0, 0], _LEG_FORCES, "N", "Reaction forces at the joints of legs A, B, C"),
+        (axes[0, 1], _LEG_MOMENTS, "N m", "Reaction moments at the joints of legs A, B, C"),
+        (axes[1, 0], _PASSIVE_FORCES, "N", "Reaction forces at the joints of the passive leg D"),
+        (axes[1, 1], _PASSIVE_MOMENTS, "N m", "Reaction moments at the joints of the passive leg D"),
+    )
+    for ax, reactions, unit, heading in panels:
+        for key, joint, style in reactions:
+            magnitude = np.linalg.norm(results[key], axis=-1)
+            if magnitude.ndim == 1:  # passive leg: one joint, one line
+                ax.plot(t, magnitude, color="0.2", linestyle=style, linewidth=1.6, label=joint)
+                continue
+            for i, leg in enumerate(LEGS):
+                ax.plot(t, magnitude[:, i], color=ACTUATOR_COLOURS[leg], linestyle=style, linewidth=1.6,
+                        label=f"{joint}, leg {leg}")
+        ax.set_xlim(t[0], t[-1])
+        ax.set_xlabel("time $t$ (s)")
+        ax.set_ylabel(f"magnitude ({unit})")
+        ax.set_title(heading)
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize="x-small", ncol=1 if ax in axes[1] else 3)
+    path = pathlib.Path(out_dir) / "reactions.png"
+    png = _png(figure, title)
+    with atomic_write(path, "wb") as file:
+        file.write(png)
+    return path
+
+
 def _figure(width, height):
     """A figure of `width` x `height` inches, not attached to pyplot."""
     from matplotlib.figure import Figure

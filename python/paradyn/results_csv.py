@@ -19,9 +19,10 @@ then for X in A, B, C:
 ``power_X``                                 W                  actuator power ``p32``
 ==========================================  =================  =======================
 
-Numbers are written as Python's ``repr`` of the double, the shortest text
-that reads back to the same bits, so a file read back holds exactly the
-values computed.
+Numbers are written as the shortest text that reads back to the same double
+(C++ ``std::to_chars``), so a file read back holds exactly the values
+computed. ``paradyn run`` adds the column ``jacobian_cond`` (the Jacobian's
+condition number), ``limit_violated`` (0 or 1) with ``on_limit = "warn"``.
 """
 
 import os
@@ -29,6 +30,7 @@ import pathlib
 
 import numpy as np
 
+from . import _core
 from ._atomic import atomic_write
 from .errors import MotionError
 from .motion import (
@@ -57,7 +59,26 @@ COLUMNS = tuple(name for name, _, _ in _SOURCES)
 """The columns of a results file, in order."""
 
 
-def write_results_csv(path, results):
+def results_table(results, columns=COLUMNS):
+    """The named `columns` of `results` as one (N, len(columns)) float64 table.
+
+    A column is a :data:`COLUMNS` name or the key of a per-sample scalar of
+    `results` (``jacobian_cond``, ``limit_violated``...).
+    """
+    sources = {name: (key, index) for name, key, index in _SOURCES}
+    return np.column_stack([
+        np.asarray(results[key] if index is None else results[key][:, index], dtype=np.float64)
+        for key, index in (sources.get(name, (name, None)) for name in columns)
+    ])
+
+
+def format_rows(table):
+    """CSV rows of a float64 table as bytes: the shortest text of each double
+    that reads back to the same bits."""
+    return _core.format_csv_rows(np.ascontiguousarray(table, dtype=np.float64))
+
+
+def write_results_csv(path, results, columns=COLUMNS):
     """Write the scalar results of an evaluation to a CSV file, atomically.
 
     The file is written to a temporary file in the same folder, then moved
@@ -72,6 +93,8 @@ def write_results_csv(path, results):
         As returned by :meth:`paradyn.Robot.run`: at least ``t``, ``q``,
         ``qd``, ``qdd``, ``lambda_D`` and the per-leg arrays of
         :data:`COLUMNS`, each with a leading axis of N samples.
+    columns : sequence of str, optional
+        :data:`COLUMNS` (the default) and any extra per-sample scalars.
 
     Raises
     ------
@@ -79,13 +102,10 @@ def write_results_csv(path, results):
         If the file cannot be written; ``filename`` is `path`.
     """
     # Gather every column first, so that a bad `results` fails before any file is opened.
-    table = np.column_stack([
-        np.asarray(results[key] if index is None else results[key][:, index], dtype=np.float64)
-        for _, key, index in _SOURCES
-    ])
-    with atomic_write(path, "w", encoding="utf-8", newline="") as file:
-        file.write(",".join(COLUMNS) + "\n")
-        file.writelines(",".join(map(repr, row)) + "\n" for row in table.tolist())
+    table = results_table(results, columns)
+    with atomic_write(path, "wb") as file:
+        file.write((",".join(columns) + "\n").encode())
+        file.write(format_rows(table))
 
 
 def read_results_csv(path):

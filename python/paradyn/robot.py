@@ -16,12 +16,11 @@ from collections.abc import Mapping
 import numpy as np
 
 from . import _core
+from ._names import LEGS
 from .config import ROBOT_KEYS, load_config
 from .errors import ConfigError, MotionError, PoseError
 from .motion import Motion
 
-LEGS = ("A", "B", "C")
-"""Names of the active legs (and their actuators), in the order of every leg axis."""
 
 # What each named output holds: shape after the sample axis, unit, meaning.
 # Legs are A, B, C in this order wherever an axis of length 3 is "leg".

@@ -1,0 +1,208 @@
+"""A whole run: evaluate a motion chunk by chunk and stream the results to
+files, in bounded memory, replacing the files whole or not at all.
+
+:func:`run_to_folder` is what ``paradyn run`` does: evaluate, check the
+singularity threshold and the joint limits at every sample, write
+``results.csv`` (and ``reactions.csv``), keep what the plots and the summary
+need, and only when every sample has passed move the files into place.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import shutil
+import sys
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ._atomic import atomic_write
+from ._names import LEGS
+from .errors import ParadynError
+from .limits import LimitMonitor, Limits, check_singularity
+from .motion import Motion, cosine_motion, read_motion_csv
+from .results_csv import COLUMNS, format_rows, results_table
+
+CHUNK = 20_000  # samples evaluated at once: about 70 MB of arrays
+PLOT_SAMPLES = 20_000  # longer runs are plotted from every k-th sample
+
+_LEG_REACTIONS = ("ball_force", "prismatic_force", "prismatic_moment", "hooke_force", "hooke_moment")
+_PASSIVE_REACTIONS = ("passive_prismatic_force", "passive_prismatic_moment",
+                      "platform_hooke_force", "platform_hooke_moment")
+REACTION_COLUMNS = (
+    "t",
+    *(f"{key}_{leg}_{axis}" for leg in LEGS for key in _LEG_REACTIONS for axis in "xyz"),
+    *(f"{key}_{axis}" for key in _PASSIVE_REACTIONS for axis in "xyz"),
+)
+"""Columns of ``reactions.csv``: ``t``, then for X in A, B, C the five
+reactions of leg X (x, y, z components), then the passive leg's four."""
+
+
+def reactions_table(results) -> np.ndarray:
+    """The :data:`REACTION_COLUMNS` of Newton-Euler `results`, (N, 61)."""
+    n = len(results["t"])
+    return np.column_stack([
+        results["t"],
+        *(results[key][:, i, :] for i in range(len(LEGS)) for key in _LEG_REACTIONS),
+        *(results[key].reshape(n, 3) for key in _PASSIVE_REACTIONS),
+    ])
+
+
+class MotionSource:
+    """The samples of a trajectory, handed out in chunks.
+
+    A cosine trajectory (eq. 5) is generated chunk by chunk, so its length is
+    bounded by time, not memory; a CSV motion is read whole first.
+    """
+
+    def __init__(self, trajectory, home_height):
+        self._trajectory = trajectory
+        self._home_height = home_height
+        if trajectory.kind == "csv":
+            self._motion = read_motion_csv(trajectory.file)
+            self.samples = len(self._motion.t)
+            self.description = f"motion file {trajectory.file}"
+        else:
+            self._motion = None
+            self.samples = trajectory.samples
+            self.description = "motion of eq. (5)"
+
+    def whole(self) -> Motion:
+        """Every sample at once."""
+        return self._motion if self._motion is not None else self._cosine(0, self.samples)
+
+    def chunks(self, size: int = CHUNK):
+        """Yield (offset, Motion) for consecutive chunks of at most `size` samples."""
+        for start in range(0, self.samples, size):
+            stop = min(start + size, self.samples)
+            if self._motion is not None:
+                m = self._motion
+                yield start, Motion(m.t[start:stop], m.q[start:stop], m.qd[start:stop], m.qdd[start:stop])
+            else:
+                yield start, self._cosine(start, stop)
+
+    def _cosine(self, start, stop):
+        tr = self._trajectory
+        # The same values as np.linspace(0, duration, samples)[start:stop].
+        step = tr.duration / (tr.samples - 1)
+        t = np.arange(start, stop, dtype=np.float64) * step
+        if stop == tr.samples:
+            t[-1] = tr.duration
+        return cosine_motion(t, home_height=self._home_height, z_amplitude=tr.z_amplitude,
+                             alpha1_amplitude=tr.alpha1_amplitude, alpha2_amplitude=tr.alpha2_amplitude,
+                             period=tr.period)
+
+
+@dataclass
+class RunSummary:
+    """What a run leaves besides its files: the plotted samples, the peaks,
+    the limit report and the files written."""
+
+    samples: int = 0
+    plotted: dict = field(default_factory=dict)  # Results-like arrays of every k-th sample
+    peaks: dict = field(default_factory=dict)  # name -> per-leg or scalar peak
+    limit_report: list = field(default_factory=list)
+    files: list = field(default_factory=list)
+
+
+class _Progress:
+    """A one-line progress bar on a terminal; silent otherwise."""
+
+    def __init__(self, total, enabled):
+        self._total = total
+        self._enabled = enabled and sys.stderr.isatty()
+        self._last = 0.0
+
+    def update(self, done):
+        now = time.monotonic()
+        if not self._enabled or (now - self._last < 0.2 and done < self._total):
+            return
+        self._last = now
+        filled = int(30 * done / self._total)
+        sys.stderr.write(f"\r[{'#' * filled}{'.' * (30 - filled)}] {done}/{self._total} samples")
+        sys.stderr.flush()
+
+    def close(self):
+        if self._enabled:
+            sys.stderr.write("\r" + " " * 60 + "\r")
+            sys.stderr.flush()
+
+
+def run_to_folder(robot, source: MotionSource, out, *, limits: Limits = Limits(), reactions=False,
+                  progress=False, threads=None) -> RunSummary:
+    """Evaluate every sample of `source` and write ``results.csv`` (and, with
+    `reactions`, ``reactions.csv`` from the Newton-Euler method) into `out`.
+
+    Nothing is moved into place until every sample has been evaluated and
+    checked: on any error (or Ctrl-C) the files of an earlier run are kept as
+    they were, and a folder this call created is removed again.
+
+    Raises
+    ------
+    PoseError, LimitError
+        For the first sample the legs cannot take, that is near-singular, or
+        (with ``on_limit = "error"``) past a joint limit.
+    ParadynError
+        When the folder cannot be created.
+    OSError
+        When a file cannot be written.
+    """
+    monitor = LimitMonitor(limits)
+    columns = COLUMNS + ("jacobian_cond",) + (("limit_violated",) if limits.on_limit == "warn" else ())
+    method = "newton_euler" if reactions else "virtual_powers"
+    stride = max(1, math.ceil(source.samples / PLOT_SAMPLES))
+    summary = RunSummary(samples=source.samples)
+    plotted = []
+    bar = _Progress(source.samples, progress)
+
+    created = not out.exists()
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise ParadynError(f"--out {out}: cannot create the folder: {error.strerror or error}") from None
+    try:
+        with contextlib.ExitStack() as files:
+            results_file = files.enter_context(atomic_write(out / "results.csv", "wb"))
+            results_file.write((",".join(columns) + "\n").encode())
+            if reactions:
+                reactions_file = files.enter_context(atomic_write(out / "reactions.csv", "wb"))
+                reactions_file.write((",".join(REACTION_COLUMNS) + "\n").encode())
+            for offset, motion in source.chunks():
+                res = robot.run(motion, method=method, threads=threads)
+                check_singularity(res, limits, offset)
+                flags = monitor.update(res, offset)
+                extra = {"limit_violated": flags.astype(np.float64)}
+                results_file.write(format_rows(results_table({**res, **extra}, columns)))
+                if reactions:
+                    reactions_file.write(format_rows(reactions_table(res)))
+                _update_peaks(summary.peaks, res, reactions)
+                first = (-offset) % stride  # keep samples whose index is a multiple of stride
+                plotted.append({key: value[first::stride] for key, value in res.items()})
+                bar.update(offset + len(motion.t))
+        summary.files = [out / "results.csv"] + ([out / "reactions.csv"] if reactions else [])
+    except BaseException:
+        if created:
+            shutil.rmtree(out, ignore_errors=True)
+        raise
+    finally:
+        bar.close()
+    summary.plotted = {key: np.concatenate([chunk[key] for chunk in plotted]) for key in plotted[0]}
+    summary.limit_report = monitor.report()
+    return summary
+
+
+def _update_peaks(peaks, res, reactions):
+    """Fold one chunk into the running peaks (per leg where the array has legs)."""
+    def fold(name, value, combine):
+        peaks[name] = value if name not in peaks else combine(peaks[name], value)
+
+    fold("force", np.abs(res["force"]).max(axis=0), np.maximum)
+    fold("power", np.abs(res["power"]).max(axis=0), np.maximum)
+    fold("stroke_min", res["stroke"].min(axis=0), np.minimum)
+    fold("stroke_max", res["stroke"].max(axis=0), np.maximum)
+    fold("jacobian_cond", res["jacobian_cond"].max(), max)
+    if reactions:
+        for key in (*_LEG_REACTIONS, *_PASSIVE_REACTIONS):
+            fold(key, np.linalg.norm(res[key], axis=-1).max(axis=0), np.maximum)
