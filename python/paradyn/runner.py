@@ -179,7 +179,7 @@ def run_to_folder(robot, source: MotionSource, out, *, limits: Limits = Limits()
                     reactions_file.write(format_rows(reactions_table(res)))
                 _update_peaks(summary.peaks, res, reactions)
                 first = (-offset) % stride  # keep samples whose index is a multiple of stride
-                plotted.append({key: value[first::stride] for key, value in res.items()})
+                plotted.append({key: value[first::stride].copy() for key, value in res.items()})  # not views: free the chunk
                 bar.update(offset + len(motion.t))
         summary.files = [out / "results.csv"] + ([out / "reactions.csv"] if reactions else [])
     except BaseException:
