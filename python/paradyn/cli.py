@@ -9,6 +9,7 @@ the plots, so once it is replaced it holds this run's results.
 """
 
 import argparse
+import os
 import pathlib
 import sys
 
@@ -148,6 +149,11 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("paradyn: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # The reader of stdout went away (paradyn run | head): not an error of
+        # ours; keep Python from complaining again when it flushes at exit.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
     return 0
 
 
@@ -203,8 +209,8 @@ def _run(args):
         reason = error.strerror or error
         raise ParadynError(f"cannot write {error.filename or out}: {reason}") from None
 
-    t = summary.plotted["t"]
-    print(f"{title}: {summary.samples} samples, t = {t[0]:g} .. {t[-1]:g} s")
+    first, last = summary.t_range
+    print(f"{title}: {summary.samples} samples, t = {first:g} .. {last:g} s")
     print()
     print(summary_table(summary.peaks))
     if args.reactions:

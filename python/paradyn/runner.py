@@ -101,6 +101,7 @@ class RunSummary:
     the limit report and the files written."""
 
     samples: int = 0
+    t_range: tuple = (0.0, 0.0)  # first and last sample time (s)
     plotted: dict = field(default_factory=dict)  # Results-like arrays of every k-th sample
     peaks: dict = field(default_factory=dict)  # name -> per-leg or scalar peak
     limit_report: list = field(default_factory=list)
@@ -181,6 +182,7 @@ def run_to_folder(robot, source: MotionSource, out, *, limits: Limits = Limits()
                 first = (-offset) % stride  # keep samples whose index is a multiple of stride
                 plotted.append({key: value[first::stride].copy() for key, value in res.items()})  # not views: free the chunk
                 bar.update(offset + len(motion.t))
+                summary.t_range = (summary.t_range[0] if offset else motion.t[0], motion.t[-1])
         summary.files = [out / "results.csv"] + ([out / "reactions.csv"] if reactions else [])
     except BaseException:
         if created:
