@@ -9,7 +9,7 @@ const char* describe(Status status) {
     case Status::degenerate_leg: return "leg axis undefined (ball joint on the base joint)";
     case Status::singular_hooke_joint: return "Hooke joint singular (leg axis along its first axis)";
     case Status::singular_jacobian: return "Jacobian singular (strokes do not fix the platform)";
-    case Status::non_finite_result: return "result not finite (inputs too large)";
+    case Status::non_finite_result: return "result not finite (inputs or parameters too large)";
     case Status::invalid_stroke: return "stroke NaN, infinite, or not longer than -(l3 + l5)";
     case Status::no_convergence: return "forward kinematics did not converge";
   }

@@ -17,8 +17,13 @@ double largest_eigenvalue(const Mat3& symmetric) {
 
 // sigma_max(A) / sigma_min(A) = sigma_max(A) sigma_max(A^-1): both largest
 // eigenvalues are accurate even when A is nearly singular.
+// Scaled by the largest entry first, so that squaring cannot overflow.
 double condition_number(const Mat3& a, const Mat3& a_inverse) {
-  return std::sqrt(largest_eigenvalue(a.transpose() * a) * largest_eigenvalue(a_inverse.transpose() * a_inverse));
+  const double scale = a.cwiseAbs().maxCoeff();
+  const Mat3 unit = a / scale;
+  const Mat3 unit_inverse = a_inverse * scale;
+  return std::sqrt(largest_eigenvalue(unit.transpose() * unit) *
+                   largest_eigenvalue(unit_inverse.transpose() * unit_inverse));
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #include "paradyn/model.hpp"
 
 #include <cmath>
-#include <sstream>
+#include <charconv>
 #include <stdexcept>
 #include <string>
 
@@ -10,11 +10,18 @@
 namespace paradyn {
 namespace {
 
+// The shortest text that reads back to `value`.
+std::string text(double value) {
+  char buffer[32];
+  return std::string(buffer, std::to_chars(buffer, buffer + sizeof(buffer), value).ptr);
+}
+
+[[noreturn]] void reject(const std::string& key, const std::string& what) {
+  throw std::invalid_argument(key + " " + what);
+}
+
 [[noreturn]] void reject(const std::string& key, const std::string& what, double value) {
-  std::ostringstream message;
-  message.precision(17);
-  message << key << " " << what << " (got " << value << ")";
-  throw std::invalid_argument(message.str());
+  reject(key, what + " (got " + text(value) + ")");
 }
 
 void require_finite(const std::string& key, double value) {
@@ -29,8 +36,10 @@ void require_positive(const std::string& key, double value) {
 // Transverse and axial moments of an axisymmetric body about its centre of
 // mass: positive transverse, non-negative axial, and the triangle inequality
 // I_a <= 2 I_t that every real mass distribution satisfies.
-void require_axial_inertia(const std::string& table, double transverse, double axial) {
-  require_positive(table + ".inertia_transverse", transverse);
+// `transverse_key` names inertia_transverse, or what its default came from.
+void require_axial_inertia(const std::string& table, const std::string& transverse_key, double transverse,
+                           double axial) {
+  require_positive(transverse_key, transverse);
   require_finite(table + ".inertia_axial", axial);
   if (axial < 0.0) reject(table + ".inertia_axial", "must not be negative", axial);
   if (axial > 2.0 * transverse) {
@@ -42,10 +51,12 @@ void require_inertia_tensor(const std::string& key, const Mat3& inertia) {
   for (int i = 0; i < 9; ++i) require_finite(key, inertia(i));
   const double scale = inertia.cwiseAbs().maxCoeff();
   const double asymmetry = (inertia - inertia.transpose()).cwiseAbs().maxCoeff();
-  if (asymmetry > 1e-12 * scale) reject(key, "must be symmetric; largest |I - I^T| entry is", asymmetry);
+  if (asymmetry > 1e-12 * scale) {
+    reject(key, "must be symmetric (largest |I - I^T| entry " + text(asymmetry) + ")");
+  }
   const Eigen::LLT<Mat3> cholesky(inertia);
   if (scale == 0.0 || cholesky.info() != Eigen::Success) {
-    reject(key, "must be positive definite; its determinant is", inertia.determinant());
+    reject(key, "must be positive definite (determinant " + text(inertia.determinant()) + ")");
   }
 }
 
@@ -56,8 +67,13 @@ AxialBody axial_body(const std::string& table, double mass, double length,
   AxialBody body{mass, com.value_or(length / 2.0),
                  transverse.value_or(mass * length * length / 12.0),  // slender rod
                  axial};
-  require_finite(table + ".com", body.com);
-  require_axial_inertia(table, body.inertia_transverse, body.inertia_axial);
+  // A derived default names the keys it comes from.
+  const std::string length_key = "geometry." + table + "_length";
+  require_finite(table + ".com" + (com ? "" : " (default: " + length_key + " / 2)"), body.com);
+  const std::string transverse_key =
+      table + ".inertia_transverse" +
+      (transverse ? "" : " (default slender rod from " + table + ".mass and " + length_key + ")");
+  require_axial_inertia(table, transverse_key, body.inertia_transverse, body.inertia_axial);
   return body;
 }
 
@@ -85,9 +101,9 @@ Model::Model(const Parameters& p) : parameters_(p) {
     // sin(beta) = (l1 + l6) / (l3 + l5), l0 = (l3 + l5) cos(beta) + l4 (section 4)
     if (!(home_height < home_leg_length)) {
       reject("geometry.passive_link_length",
-             "+ geometry.base_offset must be less than geometry.piston_length + "
-             "geometry.cylinder_offset to derive the default base_radius; their sum is",
-             home_height);
+             "+ geometry.base_offset (" + text(home_height) +
+             ") must be less than geometry.piston_length + geometry.cylinder_offset (" +
+             text(home_leg_length) + ") to derive the default geometry.base_radius");
     }
     l0_ = std::sqrt(home_leg_length * home_leg_length - home_height * home_height) + l4_;
   }
@@ -100,7 +116,10 @@ Model::Model(const Parameters& p) : parameters_(p) {
   // Thin triangular plate about its centroid, platform axes.
   const double plate = p.platform_mass * p.platform_edge * p.platform_edge;
   platform_inertia_ = p.platform_inertia.value_or(Vec3(plate / 24.0, plate / 24.0, plate / 12.0).asDiagonal());
-  require_inertia_tensor("platform.inertia", platform_inertia_);
+  require_inertia_tensor(p.platform_inertia ? "platform.inertia"
+                                            : "platform.inertia (default thin plate from platform.mass and "
+                                              "geometry.platform_edge)",
+                         platform_inertia_);
 
   const double pi = std::acos(-1.0);
   azimuth_ = {0.0, 2.0 * pi / 3.0, -2.0 * pi / 3.0};  // eq. (1)
