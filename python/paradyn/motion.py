@@ -156,14 +156,32 @@ def cosine_motion(
     """
     if not period > 0 or not math.isfinite(period):
         raise MotionError(f"period: must be positive and finite, got {period!r}")
+    named = {"home_height": home_height, "z_amplitude": z_amplitude,
+             "alpha1_amplitude": alpha1_amplitude, "alpha2_amplitude": alpha2_amplitude}
+    for name, value in named.items():
+        if not math.isfinite(value):
+            raise MotionError(f"{name}: must be finite, got {value!r}")
     t = _checked_times(t)
-    omega = 2 * math.pi / period
+    omega = np.float64(2 * math.pi / period)  # numpy: omega**2 overflows to inf, not OverflowError
+    if not math.isfinite(omega):
+        raise MotionError(f"period: {period!r} s is too short (2 pi / period overflows)")
     amplitude = np.array([z_amplitude, alpha1_amplitude, alpha2_amplitude], dtype=np.float64)
-    phase = omega * t[:, np.newaxis]
-    q = amplitude * (1 - np.cos(phase))
-    q[:, 0] += home_height
-    qd = amplitude * omega * np.sin(phase)
-    qdd = amplitude * omega**2 * np.cos(phase)
+    # Huge amplitudes or times overflow; report the first such sample below
+    # instead of letting numpy print RuntimeWarnings.
+    with np.errstate(all="ignore"):
+        phase = omega * t[:, np.newaxis]
+        q = amplitude * (1 - np.cos(phase))
+        q[:, 0] += home_height
+        qd = amplitude * omega * np.sin(phase)
+        qdd = amplitude * omega**2 * np.cos(phase)
+    finite = np.isfinite(q).all(axis=1) & np.isfinite(qd).all(axis=1) & np.isfinite(qdd).all(axis=1)
+    if not finite.all():
+        i = int(np.argmin(finite))
+        raise MotionError(
+            f"t = {float(t[i]):.6g} s (sample {i}): the motion of eq. (5) is not finite there"
+            f" (z_amplitude = {z_amplitude!r}, alpha1_amplitude = {alpha1_amplitude!r},"
+            f" alpha2_amplitude = {alpha2_amplitude!r}, period = {period!r}: too large a value or time?)"
+        )
     return Motion(t, q, qd, qdd)
 
 
@@ -253,8 +271,25 @@ def read_motion_csv(path):
     if with_derivatives:
         qd, qdd = block(_VELOCITIES), block(_ACCELERATIONS)
     else:
-        spline = make_interp_spline(t, q, k=_SPLINE_DEGREE, axis=0)
-        qd, qdd = spline(t, nu=1), spline(t, nu=2)
+        # Times a few ulps apart (or huge values) overflow the spline.
+        with np.errstate(all="ignore"):
+            try:
+                spline = make_interp_spline(t, q, k=_SPLINE_DEGREE, axis=0)
+                qd, qdd = spline(t, nu=1), spline(t, nu=2)
+            except (ValueError, np.linalg.LinAlgError) as err:
+                reason = " ".join(str(err).split())
+                raise MotionError(
+                    f"{label}: cannot differentiate the positions with a quintic spline ({reason});"
+                    " times too close together or values too large? (or give the six derivative columns)"
+                ) from None
+        finite = np.isfinite(qd).all(axis=1) & np.isfinite(qdd).all(axis=1)
+        if not finite.all():
+            k = int(np.argmin(finite))
+            raise MotionError(
+                f"{label}: line {data[k][0]}: t = {float(t[k])!r}: the quintic spline's derivatives"
+                " are not finite there; times too close together or values too large?"
+                " (or give the six derivative columns)"
+            )
     return Motion(t, q, qd, qdd)
 
 
