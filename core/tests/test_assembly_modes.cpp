@@ -1,0 +1,204 @@
+// The assembly-mode search: it finds the pose the strokes came from, every
+// mode it lists is a solution, the mirror of a solution in the base plane is
+// one too, and a dense scan of Newton starts over the whole domain finds no
+// solution it missed.
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "../src/interval.hpp"
+#include "singular_pose.hpp"
+#include "testing.hpp"
+
+namespace paradyn {
+namespace {
+
+using testing::Random;
+
+double pose_error(const Vec3& a, const Vec3& b) {
+  return std::max({std::abs(a(0) - b(0)), std::abs(wrap_angle(a(1) - b(1))), std::abs(wrap_angle(a(2) - b(2)))});
+}
+
+Vec3 strokes_at(const Model& model, const Vec3& q) {
+  Data data(model);
+  if (positions(model, data, q) != Status::ok) throw std::runtime_error("pose out of reach");
+  return data.stroke;
+}
+
+// Index of the listed mode within `tolerance` of q, or -1.
+int find(const AssemblyModes& modes, const Vec3& q, double tolerance) {
+  for (int m = 0; m < modes.count; ++m) {
+    if (pose_error(modes.mode[m].q, q) <= tolerance) return m;
+  }
+  return -1;
+}
+
+AssemblyModes solve(const Model& model, const Vec3& strokes) {
+  Data data(model);
+  AssemblyModes modes;
+  if (assembly_modes(model, data, strokes, modes) != Status::ok) throw std::runtime_error("assembly_modes");
+  return modes;
+}
+
+// The search's proofs rest on these enclosures: every value of the operation
+// over the operands' points lies in the result.
+TEST(Interval, EnclosuresHoldEverySampledValue) {
+  using interval::Interval;
+  Random random(20);
+  const auto inside = [](double x, Interval r) { return r.lo <= x && x <= r.hi; };
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double scale = trial % 3 == 0 ? 1e-3 : (trial % 3 == 1 ? 1.0 : 10.0);
+    const double a0 = random.uniform(-2, 2) * scale, b0 = random.uniform(-2, 2) * scale;
+    const Interval a{a0, a0 + random.uniform(0, 1) * scale}, b{b0, b0 + random.uniform(0, 1) * scale};
+    for (int k = 0; k <= 20; ++k) {
+      // Points of the operands (rounding must not take them outside).
+      const double x = std::clamp(a.lo + (a.hi - a.lo) * k / 20.0, a.lo, a.hi);
+      const double y = std::clamp(b.hi - (b.hi - b.lo) * k / 20.0, b.lo, b.hi);
+      EXPECT_TRUE(inside(x + y, a + b));
+      EXPECT_TRUE(inside(x - y, a - b));
+      EXPECT_TRUE(inside(x * y, a * b));
+      EXPECT_TRUE(inside(-1.5 * x, -1.5 * a));
+      EXPECT_TRUE(inside(x * x, interval::sqr(a)));
+      EXPECT_TRUE(inside(std::sin(x), interval::sin(a)));
+      EXPECT_TRUE(inside(std::cos(x), interval::cos(a)));
+    }
+  }
+  const double pi = std::acos(-1.0);
+  // Extrema inside the interval, not at its ends.
+  EXPECT_EQ(interval::cos(Interval{-0.1, 0.2}).hi, 1.0);
+  EXPECT_EQ(interval::cos(Interval{3.0, 3.3}).lo, -1.0);
+  EXPECT_EQ(interval::sin(Interval{1.5, 1.7}).hi, 1.0);
+  EXPECT_EQ(interval::sin(Interval{-pi / 2 - 0.1, -1.5}).lo, -1.0);
+  EXPECT_LT(interval::sin(Interval{0.1, 0.2}).hi, 0.2);
+  // Rounding is outward, and never into subnormal numbers.
+  EXPECT_LT(interval::down(1.0), 1.0);
+  EXPECT_GT(interval::up(-1.0), -1.0);
+  EXPECT_EQ(interval::up(0.0), interval::kTiny);
+  EXPECT_EQ(interval::down(0.0), -interval::kTiny);
+}
+
+TEST(AssemblyModes, FindTheOriginalPoseAndOnlySolutions) {
+  Random random(21);
+  const double pi = std::acos(-1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Model model = trial == 0 ? Model() : Model(random.parameters());
+    // Half near home, half anywhere in the domain (up to 2 m above or below the base).
+    const Vec3 q = trial % 2 ? random.pose(model)
+                             : Vec3(random.uniform(-2.0, 2.0), random.uniform(-pi, pi), random.uniform(-pi, pi));
+    const Vec3 strokes = strokes_at(model, q);
+    const AssemblyModes modes = solve(model, strokes);
+    EXPECT_TRUE(modes.exhausted);
+    EXPECT_EQ(modes.undecided, 0);
+    EXPECT_GE(find(modes, q, 1e-12), 0) << "trial " << trial;
+    for (int m = 0; m < modes.count; ++m) {
+      const AssemblyMode& mode = modes.mode[m];
+      EXPECT_TRUE(mode.certified);
+      EXPECT_LE(mode.residual, 1e-13);
+      EXPECT_NEAR((strokes_at(model, mode.q) - strokes).cwiseAbs().maxCoeff(), mode.residual, 1e-16);
+      EXPECT_GT(mode.q(1), -pi);
+      EXPECT_LE(mode.q(1), pi);
+      EXPECT_GT(mode.q(2), -pi);
+      EXPECT_LE(mode.q(2), pi);
+      // Reflecting the pose in the base plane, (z, a1, a2) -> (-z, -a1, -a2),
+      // keeps every leg's length: the mirror is listed too.
+      EXPECT_GE(find(modes, -mode.q, 1e-11), 0) << "mirror of mode " << m << ", trial " << trial;
+      for (int other = 0; other < m; ++other) EXPECT_GT(pose_error(modes.mode[other].q, mode.q), 1e-6);
+    }
+  }
+}
+
+// Newton from a grid of starts covering the search domain, z in
+// [-(l4 + L_min), l4 + L_min] and both angles over the whole circle: every
+// solution it converges to must be listed. This is the independent check that
+// the interval search is complete.
+TEST(AssemblyModes, DenseScanOfNewtonStartsFindsNothingMissed) {
+  Random random(22);
+  constexpr int kZ = 12, kAngles = 24;
+  for (int trial = 0; trial < 8; ++trial) {
+    const Model model = trial == 0 ? Model() : Model(random.parameters());
+    const Vec3 strokes = strokes_at(model, random.pose(model));
+    const AssemblyModes modes = solve(model, strokes);
+    ASSERT_TRUE(modes.exhausted);
+    const double home_length = model.parameters().cylinder_offset + model.parameters().piston_length;
+    const double z_range = model.platform_radius() + home_length + strokes.minCoeff();
+    const double pi = std::acos(-1.0);
+    NewtonOptions options;
+    options.max_iterations = 60;
+    Data data(model);
+    int converged = 0;
+    std::array<int, AssemblyModes::kCapacity> hits{};
+    for (int a = 0; a < kZ; ++a)
+      for (int b = 0; b < kAngles; ++b)
+        for (int c = 0; c < kAngles; ++c) {
+          const Vec3 start(-z_range + 2.0 * z_range * (a + 0.5) / kZ, -pi + 2.0 * pi * (b + 0.5) / kAngles,
+                           -pi + 2.0 * pi * (c + 0.5) / kAngles);
+          if (forward_kinematics(model, data, strokes, start, options).status != Status::ok) continue;
+          ++converged;
+          const int m = find(modes, data.q, 1e-9);
+          EXPECT_GE(m, 0) << "missed (" << data.q.transpose() << "), trial " << trial;
+          if (m >= 0) ++hits[m];
+        }
+    EXPECT_GT(converged, kZ * kAngles * kAngles / 4);
+    // Every listed mode has a basin the scan falls into.
+    for (int m = 0; m < modes.count; ++m) EXPECT_GT(hits[m], 0) << "mode " << m << ", trial " << trial;
+  }
+}
+
+TEST(AssemblyModes, SymmetricStrokesHaveSolutionsOnTheSymmetryPlanes) {
+  // Equal strokes: the level platform at home is a solution at alpha = 0
+  // exactly, which an exact mid-point cut would straddle.
+  const Model model;
+  const AssemblyModes modes = solve(model, Vec3::Zero());
+  EXPECT_TRUE(modes.exhausted);
+  EXPECT_EQ(modes.undecided, 0);
+  EXPECT_EQ(modes.count, 8);
+  const int home = find(modes, Vec3(model.home_height(), 0.0, 0.0), 1e-14);
+  ASSERT_GE(home, 0);
+  EXPECT_TRUE(modes.mode[home].certified);
+}
+
+TEST(AssemblyModes, UnreachableAndInvalidStrokes) {
+  const Model model;
+  Data data(model);
+  AssemblyModes modes;
+  // Leg A 5 m longer than B and C: the platform cannot span the difference.
+  ASSERT_EQ(assembly_modes(model, data, Vec3(5.0, 0.0, 0.0), modes), Status::ok);
+  EXPECT_EQ(modes.count, 0);
+  EXPECT_TRUE(modes.exhausted);
+  // Legs too short to reach the platform from the base joints at all.
+  const double l35 = model.parameters().piston_length + model.parameters().cylinder_offset;
+  ASSERT_EQ(assembly_modes(model, data, Vec3::Constant(0.1 - l35), modes), Status::ok);
+  EXPECT_EQ(modes.count, 0);
+  EXPECT_TRUE(modes.exhausted);
+  EXPECT_EQ(assembly_modes(model, data, Vec3(NAN, 0.0, 0.0), modes), Status::invalid_stroke);
+  EXPECT_EQ(assembly_modes(model, data, Vec3(0.0, -l35, 0.0), modes), Status::invalid_stroke);
+}
+
+TEST(AssemblyModes, SingularStrokesListTheSingularPoseUncertified) {
+  // On the singular locus two modes meet: no box around the double solution
+  // can be certified, and the search says so.
+  const Model model;
+  const Vec3 q = testing::singular_pose(model);
+  const AssemblyModes modes = solve(model, strokes_at(model, q));
+  EXPECT_TRUE(modes.exhausted);
+  EXPECT_GT(modes.undecided, 0);
+  const int m = find(modes, q, 1e-5);
+  ASSERT_GE(m, 0);
+  EXPECT_FALSE(modes.mode[m].certified);
+  EXPECT_LE(modes.mode[m].residual, 1e-12);
+}
+
+TEST(AssemblyModes, BudgetStopsTheSearchVisibly) {
+  const Model model;
+  Data data(model);
+  AssemblyModes modes;
+  AssemblyModeOptions options;
+  options.max_boxes = 10;
+  ASSERT_EQ(assembly_modes(model, data, Vec3::Zero(), modes, options), Status::ok);
+  EXPECT_FALSE(modes.exhausted);
+  EXPECT_EQ(modes.boxes, 11);
+}
+
+}  // namespace
+}  // namespace paradyn
