@@ -9,6 +9,7 @@ find_package(nanobind CONFIG REQUIRED)
 set(PARADYN_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 add_subdirectory(core)
 
-nanobind_add_module(_core NB_STATIC bindings/paradyn_core.cpp bindings/csv_format.cpp)
+# NOMINSIZE: the batch loop runs in the bindings; -Os, nanobind's default, slows it.
+nanobind_add_module(_core NB_STATIC NOMINSIZE bindings/paradyn_core.cpp bindings/csv_format.cpp bindings/forward_kinematics.cpp)
 target_link_libraries(_core PRIVATE paradyn::paradyn)
 install(TARGETS _core LIBRARY DESTINATION paradyn)

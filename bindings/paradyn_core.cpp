@@ -1,9 +1,11 @@
-// Python bindings of the paradyn core: Parameters, Model, and the batch
-// evaluation of the inverse model over N samples. No math here.
+// Python bindings of the paradyn core: Parameters, Model, the batch
+// evaluation of the inverse model over N samples and the single-sample one
+// behind Robot.evaluate_one. No math here.
 #include <algorithm>
 #include <cstdint>
+#include <cmath>
 #include <cstring>
-#include <functional>
+#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
@@ -13,6 +15,7 @@
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/tuple.h>
+#include <nanobind/stl/vector.h>
 
 #include "paradyn/paradyn.hpp"
 
@@ -23,6 +26,7 @@ using namespace paradyn;
 namespace {
 
 using Samples = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
+using Vector = nb::ndarray<const double, nb::shape<3>, nb::device::cpu>;
 
 // One evaluated sample, as the output table reads it.
 struct Sample {
@@ -33,12 +37,18 @@ struct Sample {
 };
 
 // One named output: its shape after the sample axis, whether it needs the
-// Newton-Euler reactions, and how to fill one sample's values in C order.
+// Newton-Euler reactions, and how to fill one sample's values in C order. A
+// plain function pointer, as it runs once per output and sample.
 struct Output {
   const char* name;
   std::vector<size_t> shape;
-  std::function<void(const Sample&, double*)> write;
+  void (*write)(const Sample&, double*);
   bool reactions = false;
+  size_t size() const {
+    size_t n = 1;
+    for (size_t s : shape) n *= s;
+    return n;
+  }
 };
 
 void put(double* out, const Vec3& v) { std::memcpy(out, v.data(), 3 * sizeof(double)); }
@@ -47,124 +57,141 @@ void put(double* out, const Mat3& m) {
     for (int c = 0; c < 3; ++c) out[3 * r + c] = m(r, c);
 }
 
-// Per-leg vectors (leg, xyz) of the active legs.
+// Per active leg (leg, ...): get(i) of legs A, B, C one after the other.
 template <typename Get>
-Output per_leg(const char* name, Get get) {
-  return {name, {3, 3}, [get](const Sample& s, double* out) {
-            for (int i = 0; i < kActiveLegs; ++i) put(out + 3 * i, get(s.model, s.data, i));
-          }};
+void per_leg(double* out, Get get) {
+  using Value = decltype(get(0));  // Vec3 or Mat3
+  for (int i = 0; i < kActiveLegs; ++i) put(out + Value::SizeAtCompileTime * i, get(i));
+}
+
+// Joint k's relative rate or acceleration in each active leg.
+template <int k>
+void joint_rates(const Sample& s, double* out) {
+  for (int i = 0; i < kActiveLegs; ++i) out[i] = s.data.leg[i].rate(k);
+}
+template <int k>
+void joint_accels(const Sample& s, double* out) {
+  for (int i = 0; i < kActiveLegs; ++i) out[i] = s.data.leg[i].accel(k);
 }
 
 // Reactions of the Newton-Euler method: per active leg (leg, xyz) or one vector.
-Output per_leg_reaction(const char* name, const std::array<Vec3, kActiveLegs> Reactions::*member) {
-  return {name, {3, 3}, [member](const Sample& s, double* out) {
-            for (int i = 0; i < kActiveLegs; ++i) put(out + 3 * i, (s.reactions.*member)[i]);
-          }, true};
+template <const std::array<Vec3, kActiveLegs> Reactions::*member>
+void leg_reaction(const Sample& s, double* out) {
+  per_leg(out, [&](int i) { return (s.reactions.*member)[i]; });
 }
-Output reaction(const char* name, const Vec3 Reactions::*member) {
-  return {name, {3}, [member](const Sample& s, double* out) { put(out, s.reactions.*member); }, true};
+template <const Vec3 Reactions::*member>
+void reaction(const Sample& s, double* out) {
+  put(out, s.reactions.*member);
 }
 
 const std::vector<Output>& outputs() {
-  static const std::vector<Output> table = [] {
-    std::vector<Output> t;
-    const auto scalar = [&t](const char* name, std::function<double(const Model&, const Data&)> get) {
-      t.push_back({name, {}, [get](const Sample& s, double* out) { *out = get(s.model, s.data); }});
-    };
-    const auto vector = [&t](const char* name, std::function<Vec3(const Data&)> get) {
-      t.push_back({name, {3}, [get](const Sample& s, double* out) { put(out, get(s.data)); }});
-    };
-    const auto matrix = [&t](const char* name, std::function<Mat3(const Data&)> get) {
-      t.push_back({name, {3, 3}, [get](const Sample& s, double* out) { put(out, get(s.data)); }});
-    };
-    const auto leg_joint = [](int k) {
-      return [k](const Data& d) { return Vec3(d.leg[0].rate(k), d.leg[1].rate(k), d.leg[2].rate(k)); };
-    };
-    const auto leg_joint_accel = [](int k) {
-      return [k](const Data& d) { return Vec3(d.leg[0].accel(k), d.leg[1].accel(k), d.leg[2].accel(k)); };
-    };
+  using S = const Sample&;
+  static const std::vector<Output> table = {
+      {"lambda_D", {}, [](S s, double* o) { *o = s.data.lambda_D; }},
+      {"stroke", {3}, [](S s, double* o) { put(o, s.data.stroke); }},
+      {"stroke_rate", {3}, [](S s, double* o) { put(o, s.data.stroke_rate); }},
+      {"stroke_accel", {3}, [](S s, double* o) { put(o, s.data.stroke_accel); }},
+      {"phi10", {3}, [](S s, double* o) { put(o, s.data.phi10); }},
+      {"phi21", {3}, [](S s, double* o) { put(o, s.data.phi21); }},
+      {"phi10_rate", {3}, joint_rates<0>},
+      {"phi21_rate", {3}, joint_rates<1>},
+      {"phi10_accel", {3}, joint_accels<0>},
+      {"phi21_accel", {3}, joint_accels<1>},
+      {"force", {3}, [](S s, double* o) { put(o, s.data.force); }},
+      {"power", {3}, [](S s, double* o) { put(o, s.data.power); }},
+      {"jacobian", {3, 3}, [](S s, double* o) { put(o, s.data.jacobian); }},
+      {"platform_rotation", {3, 3}, [](S s, double* o) { put(o, s.data.platform_rotation); }},
+      {"platform_omega", {3}, [](S s, double* o) { put(o, s.data.leg[kLegD].omega[2]); }},
+      {"platform_epsilon", {3}, [](S s, double* o) { put(o, s.data.leg[kLegD].epsilon[2]); }},
 
-    scalar("lambda_D", [](const Model&, const Data& d) { return d.lambda_D; });
-    vector("stroke", [](const Data& d) { return d.stroke; });
-    vector("stroke_rate", [](const Data& d) { return d.stroke_rate; });
-    vector("stroke_accel", [](const Data& d) { return d.stroke_accel; });
-    vector("phi10", [](const Data& d) { return d.phi10; });
-    vector("phi21", [](const Data& d) { return d.phi21; });
-    vector("phi10_rate", leg_joint(0));
-    vector("phi21_rate", leg_joint(1));
-    vector("phi10_accel", leg_joint_accel(0));
-    vector("phi21_accel", leg_joint_accel(1));
-    vector("force", [](const Data& d) { return d.force; });
-    vector("power", [](const Data& d) { return d.power; });
-    matrix("jacobian", [](const Data& d) { return d.jacobian; });
-    matrix("platform_rotation", [](const Data& d) { return d.platform_rotation; });
-    vector("platform_omega", [](const Data& d) { return d.leg[kLegD].omega[2]; });
-    vector("platform_epsilon", [](const Data& d) { return d.leg[kLegD].epsilon[2]; });
+      // Joint positions, velocities and accelerations per active leg (leg, xyz).
+      {"base_joint", {3, 3}, [](S s, double* o) { per_leg(o, [&](int i) { return s.model.base_joint(i); }); }},
+      {"piston_joint", {3, 3}, [](S s, double* o) { per_leg(o, [&](int i) { return s.data.leg[i].origin[2]; }); }},
+      {"ball_joint", {3, 3}, [](S s, double* o) { per_leg(o, [&](int i) { return s.data.ball_joint[i]; }); }},
+      {"leg_axis", {3, 3}, [](S s, double* o) { per_leg(o, [&](int i) { return s.data.leg_axis[i]; }); }},
+      {"piston_joint_velocity", {3, 3},
+       [](S s, double* o) { per_leg(o, [&](int i) { return s.data.leg[i].velocity[2]; }); }},
+      {"piston_joint_acceleration", {3, 3},
+       [](S s, double* o) { per_leg(o, [&](int i) { return s.data.leg[i].acceleration[2]; }); }},
+      {"ball_joint_velocity", {3, 3},
+       [](S s, double* o) {
+         per_leg(o, [&](int i) { return point_velocity(s.data.leg[kLegD], 2, s.data.platform_arm[i]); });
+       }},
+      {"ball_joint_acceleration", {3, 3},
+       [](S s, double* o) {
+         per_leg(o, [&](int i) { return point_acceleration(s.data.leg[kLegD], 2, s.data.platform_arm[i]); });
+       }},
+      // Angular motion of each leg's cross (body 1) and cylinder/piston (bodies 2, 3).
+      {"cross_omega", {3, 3}, [](S s, double* o) { per_leg(o, [&](int i) { return s.data.leg[i].omega[0]; }); }},
+      {"cross_epsilon", {3, 3}, [](S s, double* o) { per_leg(o, [&](int i) { return s.data.leg[i].epsilon[0]; }); }},
+      {"leg_omega", {3, 3}, [](S s, double* o) { per_leg(o, [&](int i) { return s.data.leg[i].omega[2]; }); }},
+      {"leg_epsilon", {3, 3}, [](S s, double* o) { per_leg(o, [&](int i) { return s.data.leg[i].epsilon[2]; }); }},
+      {"cross_rotation", {3, 3, 3}, [](S s, double* o) { per_leg(o, [&](int i) { return s.data.cross_rotation[i]; }); }},
+      {"leg_rotation", {3, 3, 3}, [](S s, double* o) { per_leg(o, [&](int i) { return s.data.leg_rotation[i]; }); }},
+      // Virtual velocities, eq. (16): [actuator j, leg joint k] for legs A, B, C, D.
+      {"virtual_rates", {3, 4, 3},
+       [](S s, double* o) {
+         for (int j = 0; j < 3; ++j)
+           for (int c = 0; c < kLegs; ++c)
+             for (int k = 0; k < 3; ++k) o[12 * j + 3 * c + k] = s.data.virtual_rates[c](k, j);
+       }},
+      // Diagnostics: closeness to singularities and the angles joint limits bound.
+      {"jacobian_cond", {}, [](S s, double* o) { *o = s.diagnostics.jacobian_condition; }},
+      {"leg_cond", {3}, [](S s, double* o) { put(o, s.diagnostics.leg_condition); }},
+      {"hooke_angle", {3}, [](S s, double* o) { put(o, s.diagnostics.hooke_angle); }},
+      {"ball_angle", {3}, [](S s, double* o) { put(o, s.diagnostics.ball_angle); }},
+      {"platform_tilt", {}, [](S s, double* o) { *o = s.diagnostics.platform_tilt; }},
+      {"kinetic_energy", {}, [](S s, double* o) { *o = kinetic_energy(s.data); }},
+      {"potential_energy", {}, [](S s, double* o) { *o = potential_energy(s.model, s.data); }},
+      {"mechanical_power", {}, [](S s, double* o) { *o = mechanical_power(s.model, s.data); }},
 
-    // Joint positions, velocities and accelerations per active leg (leg, xyz).
-    t.push_back(per_leg("base_joint", [](const Model& m, const Data&, int i) { return m.base_joint(i); }));
-    t.push_back(per_leg("piston_joint", [](const Model&, const Data& d, int i) { return d.leg[i].origin[2]; }));
-    t.push_back(per_leg("ball_joint", [](const Model&, const Data& d, int i) { return d.ball_joint[i]; }));
-    t.push_back(per_leg("leg_axis", [](const Model&, const Data& d, int i) { return d.leg_axis[i]; }));
-    t.push_back(per_leg("piston_joint_velocity",
-                        [](const Model&, const Data& d, int i) { return d.leg[i].velocity[2]; }));
-    t.push_back(per_leg("piston_joint_acceleration",
-                        [](const Model&, const Data& d, int i) { return d.leg[i].acceleration[2]; }));
-    t.push_back(per_leg("ball_joint_velocity", [](const Model&, const Data& d, int i) {
-      return point_velocity(d.leg[kLegD], 2, d.platform_arm[i]);
-    }));
-    t.push_back(per_leg("ball_joint_acceleration", [](const Model&, const Data& d, int i) {
-      return point_acceleration(d.leg[kLegD], 2, d.platform_arm[i]);
-    }));
-    // Angular motion of each leg's cross (body 1) and cylinder/piston (bodies 2, 3).
-    t.push_back(per_leg("cross_omega", [](const Model&, const Data& d, int i) { return d.leg[i].omega[0]; }));
-    t.push_back(per_leg("cross_epsilon", [](const Model&, const Data& d, int i) { return d.leg[i].epsilon[0]; }));
-    t.push_back(per_leg("leg_omega", [](const Model&, const Data& d, int i) { return d.leg[i].omega[2]; }));
-    t.push_back(per_leg("leg_epsilon", [](const Model&, const Data& d, int i) { return d.leg[i].epsilon[2]; }));
-    t.push_back({"cross_rotation", {3, 3, 3}, [](const Sample& s, double* out) {
-                   for (int i = 0; i < kActiveLegs; ++i) put(out + 9 * i, s.data.cross_rotation[i]);
-                 }});
-    t.push_back({"leg_rotation", {3, 3, 3}, [](const Sample& s, double* out) {
-                   for (int i = 0; i < kActiveLegs; ++i) put(out + 9 * i, s.data.leg_rotation[i]);
-                 }});
-    // Virtual velocities, eq. (16): [actuator j, leg joint k] for legs A, B, C, D.
-    t.push_back({"virtual_rates", {3, 4, 3}, [](const Sample& s, double* out) {
-                   for (int j = 0; j < 3; ++j)
-                     for (int c = 0; c < kLegs; ++c)
-                       for (int k = 0; k < 3; ++k) out[12 * j + 3 * c + k] = s.data.virtual_rates[c](k, j);
-                 }});
-    // Diagnostics: closeness to singularities and the angles joint limits bound.
-    t.push_back({"jacobian_cond", {}, [](const Sample& s, double* out) { *out = s.diagnostics.jacobian_condition; }});
-    t.push_back({"leg_cond", {3}, [](const Sample& s, double* out) { put(out, s.diagnostics.leg_condition); }});
-    t.push_back({"hooke_angle", {3}, [](const Sample& s, double* out) { put(out, s.diagnostics.hooke_angle); }});
-    t.push_back({"ball_angle", {3}, [](const Sample& s, double* out) { put(out, s.diagnostics.ball_angle); }});
-    t.push_back({"platform_tilt", {}, [](const Sample& s, double* out) { *out = s.diagnostics.platform_tilt; }});
-    scalar("kinetic_energy", [](const Model&, const Data& d) { return kinetic_energy(d); });
-    scalar("potential_energy", [](const Model& m, const Data& d) { return potential_energy(m, d); });
-    scalar("mechanical_power", [](const Model& m, const Data& d) { return mechanical_power(m, d); });
-
-    t.push_back(per_leg_reaction("ball_force", &Reactions::ball_force));
-    t.push_back(per_leg_reaction("prismatic_force", &Reactions::prismatic_force));
-    t.push_back(per_leg_reaction("prismatic_moment", &Reactions::prismatic_moment));
-    t.push_back(per_leg_reaction("hooke_force", &Reactions::hooke_force));
-    t.push_back(per_leg_reaction("hooke_moment", &Reactions::hooke_moment));
-    t.push_back(reaction("passive_prismatic_force", &Reactions::passive_prismatic_force));
-    t.push_back(reaction("passive_prismatic_moment", &Reactions::passive_prismatic_moment));
-    t.push_back(reaction("platform_hooke_force", &Reactions::platform_hooke_force));
-    t.push_back(reaction("platform_hooke_moment", &Reactions::platform_hooke_moment));
-    t.push_back({"newton_euler_residual", {}, [](const Sample& s, double* out) {
-                   *out = newton_euler_residual(s.model, s.data, s.reactions);
-                 }, true});
-    return t;
-  }();
+      {"ball_force", {3, 3}, leg_reaction<&Reactions::ball_force>, true},
+      {"prismatic_force", {3, 3}, leg_reaction<&Reactions::prismatic_force>, true},
+      {"prismatic_moment", {3, 3}, leg_reaction<&Reactions::prismatic_moment>, true},
+      {"hooke_force", {3, 3}, leg_reaction<&Reactions::hooke_force>, true},
+      {"hooke_moment", {3, 3}, leg_reaction<&Reactions::hooke_moment>, true},
+      {"passive_prismatic_force", {3}, reaction<&Reactions::passive_prismatic_force>, true},
+      {"passive_prismatic_moment", {3}, reaction<&Reactions::passive_prismatic_moment>, true},
+      {"platform_hooke_force", {3}, reaction<&Reactions::platform_hooke_force>, true},
+      {"platform_hooke_moment", {3}, reaction<&Reactions::platform_hooke_moment>, true},
+      {"newton_euler_residual", {},
+       [](S s, double* o) { *o = newton_euler_residual(s.model, s.data, s.reactions); }, true},
+  };
   return table;
 }
 
-size_t size_of(const std::vector<size_t>& shape) {
-  size_t n = 1;
-  for (size_t s : shape) n *= s;
-  return n;
+// The whole inverse model of one sample, as the outputs read it. With
+// Newton-Euler, the actuator forces and powers are that method's.
+Status evaluate_sample(const Model& model, Data& data, Diagnostics& diag, Reactions& reactions, const Vec3& q,
+                       const Vec3& qd, const Vec3& qdd, bool newton) {
+  Status status = evaluate(model, data, q, qd, qdd);
+  if (status == Status::ok && newton) {
+    status = newton_euler(model, data, reactions);
+    data.force = reactions.actuator_force;
+    data.power = data.force.cwiseProduct(data.stroke_rate);
+  }
+  if (status == Status::ok) diagnostics(model, data, diag);
+  return status;
 }
+
+bool newton_method(const std::string& method) {
+  if (method != "virtual_powers" && method != "newton_euler") {
+    throw std::invalid_argument("method must be 'virtual_powers' or 'newton_euler', got '" + method + "'");
+  }
+  return method == "newton_euler";
+}
+
+std::string leg_name(int leg) { return leg >= 0 ? std::string(1, kLegNames[leg]) : std::string(); }
+
+bool all_finite(const double* values, size_t count) {
+  bool finite = true;
+  for (size_t i = 0; i < count; ++i) finite &= std::abs(values[i]) <= std::numeric_limits<double>::max();
+  return finite;
+}
+
+// The core checks its forces and powers; an output that overflowed elsewhere
+// (a Newton-Euler residual, an energy) fails the sample too.
+std::string not_finite(const char* name) { return std::string(name) + " not finite (inputs too large)"; }
 
 struct Failure {
   size_t index = SIZE_MAX;
@@ -172,27 +199,32 @@ struct Failure {
   Status status = Status::ok;
 };
 
-// Evaluates samples [begin, end) into the output buffers; stops at the first
-// failure. With Newton-Euler, the actuator forces and powers are that method's.
+// One output array of the batch: where sample s's values go, and the first
+// sample whose values were not all finite.
+struct Column {
+  const Output* output;
+  double* data;
+  size_t first_not_finite = SIZE_MAX;
+};
+
+// Evaluates samples [begin, end) into the output columns (this thread's copy
+// of them); stops at the first failure.
 Failure evaluate_range(const Model& model, const double* q, const double* qd, const double* qdd, size_t begin,
-                       size_t end, bool newton, const std::vector<const Output*>& fields,
-                       const std::vector<double*>& buffers) {
+                       size_t end, bool newton, std::vector<Column>& columns) {
   Data data(model);
   Diagnostics diag;
   Reactions reactions{};
   const Sample sample{model, data, diag, reactions};
   for (size_t s = begin; s < end; ++s) {
-    Status status = evaluate(model, data, Eigen::Map<const Vec3>(q + 3 * s), Eigen::Map<const Vec3>(qd + 3 * s),
-                             Eigen::Map<const Vec3>(qdd + 3 * s));
-    if (status == Status::ok && newton) {
-      status = newton_euler(model, data, reactions);
-      data.force = reactions.actuator_force;
-      data.power = data.force.cwiseProduct(data.stroke_rate);
-    }
+    const Status status = evaluate_sample(model, data, diag, reactions, Eigen::Map<const Vec3>(q + 3 * s),
+                                          Eigen::Map<const Vec3>(qd + 3 * s), Eigen::Map<const Vec3>(qdd + 3 * s),
+                                          newton);
     if (status != Status::ok) return {s, data.failed_leg, status};
-    diagnostics(model, data, diag);
-    for (size_t f = 0; f < fields.size(); ++f) {
-      fields[f]->write(sample, buffers[f] + s * size_of(fields[f]->shape));
+    for (Column& c : columns) {
+      const size_t size = c.output->size();
+      double* out = c.data + s * size;
+      c.output->write(sample, out);
+      if (c.first_not_finite == SIZE_MAX && !all_finite(out, size)) c.first_not_finite = s;
     }
   }
   return {};
@@ -207,28 +239,24 @@ nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd,
   if (qd.shape(0) != n || qdd.shape(0) != n) {
     throw std::invalid_argument("q, qd and qdd must have the same number of samples");
   }
-  if (method != "virtual_powers" && method != "newton_euler") {
-    throw std::invalid_argument("method must be 'virtual_powers' or 'newton_euler', got '" + method + "'");
-  }
-  const bool newton = method == "newton_euler";
-  std::vector<const Output*> fields;
-  std::vector<double*> buffers;
+  const bool newton = newton_method(method);
+  std::vector<Column> columns;
   nb::dict result;
   for (const Output& o : outputs()) {
     if (o.reactions && !newton) continue;
-    const size_t count = n * size_of(o.shape);
+    const size_t count = n * o.size();
     double* buffer = new double[count > 0 ? count : 1];
     nb::capsule owner(buffer, [](void* p) noexcept { delete[] static_cast<double*>(p); });
     std::vector<size_t> shape{n};
     shape.insert(shape.end(), o.shape.begin(), o.shape.end());
     result[o.name] = nb::ndarray<nb::numpy, double>(buffer, shape.size(), shape.data(), owner);
-    fields.push_back(&o);
-    buffers.push_back(buffer);
+    columns.push_back({&o, buffer});
   }
 
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   threads = static_cast<unsigned>(std::min<size_t>(threads, std::max<size_t>(n / 256, 1)));
   std::vector<Failure> failures(threads);
+  std::vector<std::vector<Column>> shares(threads, columns);
   {
     nb::gil_scoped_release release;
     std::vector<std::thread> workers;
@@ -236,7 +264,7 @@ nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd,
       const size_t begin = n * w / threads;
       const size_t end = n * (w + 1) / threads;
       const auto work = [&, w, begin, end] {
-        failures[w] = evaluate_range(model, q.data(), qd.data(), qdd.data(), begin, end, newton, fields, buffers);
+        failures[w] = evaluate_range(model, q.data(), qd.data(), qdd.data(), begin, end, newton, shares[w]);
       };
       if (w + 1 == threads) {
         work();  // the calling thread takes the last share
@@ -249,16 +277,120 @@ nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd,
   // Shares are in sample order: the first failing share holds the first failure.
   for (const Failure& f : failures) {
     if (f.status != Status::ok) {
-      const std::string leg = f.leg >= 0 ? std::string(1, kLegNames[f.leg]) : std::string();
-      return nb::make_tuple(result, nb::make_tuple(f.index, leg, std::string(describe(f.status))));
+      return nb::make_tuple(result, nb::make_tuple(f.index, leg_name(f.leg), std::string(describe(f.status))));
+    }
+  }
+  for (size_t c = 0; c < columns.size(); ++c) {
+    size_t first = SIZE_MAX;
+    for (const std::vector<Column>& share : shares) first = std::min(first, share[c].first_not_finite);
+    if (first != SIZE_MAX) {
+      return nb::make_tuple(result, nb::make_tuple(first, std::string(), not_finite(columns[c].output->name)));
     }
   }
   return nb::make_tuple(result, nb::none());
 }
 
+// One sample for Robot.evaluate_one, read like a dict of the batch's keys (t,
+// q, qd, qdd and the outputs) without the sample axis. Its values are written
+// once, flat; an array is made only when it is read, then kept: making them
+// all would cost more than evaluating the sample.
+class OneSample {
+ public:
+  // (OneSample, None), or (None, (leg, reason)) when the sample fails.
+  static nb::tuple evaluate(const Model& model, Vector q, Vector qd, Vector qdd, bool newton) {
+    const auto vec = [](const Vector& v) { return Vec3(v(0), v(1), v(2)); };
+    Data data(model);
+    Diagnostics diag;
+    Reactions reactions{};
+    const Status status = evaluate_sample(model, data, diag, reactions, vec(q), vec(qd), vec(qdd), newton);
+    if (status != Status::ok) {
+      return nb::make_tuple(nb::none(), nb::make_tuple(leg_name(data.failed_leg), std::string(describe(status))));
+    }
+    auto* one = new OneSample(newton);
+    nb::object owner = nb::cast(one, nb::rv_policy::take_ownership);
+    const Sample sample{model, data, diag, reactions};
+    one->values_[0] = 0.0;  // t
+    put(&one->values_[1], data.q);
+    put(&one->values_[4], data.qd);
+    put(&one->values_[7], data.qdd);
+    for (const Entry& e : one->entries()) {
+      if (!e.output) continue;
+      double* out = &one->values_[e.offset];
+      e.output->write(sample, out);
+      if (!all_finite(out, e.size)) {
+        return nb::make_tuple(nb::none(), nb::make_tuple(std::string(), not_finite(e.output->name)));
+      }
+    }
+    return nb::make_tuple(owner, nb::none());
+  }
+
+  nb::object get(const std::string& name) {
+    const std::vector<Entry>& entries = this->entries();
+    const auto found = std::find_if(entries.begin(), entries.end(), [&](const Entry& e) { return name == e.name; });
+    if (found == entries.end()) throw nb::key_error(name.c_str());
+    nb::object& cached = cache_[static_cast<size_t>(found - entries.begin())];
+    if (!cached.is_valid()) cached = make(*found);
+    return cached;
+  }
+
+  size_t size() const { return entries().size(); }
+
+  nb::object iter() const {
+    std::vector<const char*> names;
+    for (const Entry& e : entries()) names.push_back(e.name);
+    return nb::iter(nb::cast(names));
+  }
+
+ private:
+  // Where each key's values lie in values_.
+  struct Entry {
+    const char* name;
+    std::vector<size_t> shape;
+    const Output* output;  // null for t, q, qd, qdd
+    size_t offset;
+    size_t size;
+  };
+
+  static std::vector<Entry> layout(bool reactions) {
+    std::vector<Entry> entries{{"t", {}, nullptr, 0, 1}, {"q", {3}, nullptr, 1, 3}, {"qd", {3}, nullptr, 4, 3},
+                               {"qdd", {3}, nullptr, 7, 3}};
+    size_t offset = 10;
+    for (const Output& o : outputs()) {
+      if (o.reactions && !reactions) continue;
+      entries.push_back({o.name, o.shape, &o, offset, o.size()});
+      offset += o.size();
+    }
+    return entries;
+  }
+
+  const std::vector<Entry>& entries() const {
+    static const std::vector<Entry> all = layout(false), with_reactions = layout(true);
+    return newton_ ? with_reactions : all;
+  }
+
+  explicit OneSample(bool newton)
+      : newton_(newton), values_(entries().back().offset + entries().back().size), cache_(entries().size()) {}
+
+  nb::object make(const Entry& e) const {
+    // Scalars as numpy.float64, as a batch's arrays give them. Released, not
+    // owned: nothing to destroy after the interpreter has gone.
+    static const nb::handle float64 = nb::object(nb::module_::import_("numpy").attr("float64")).release();
+    if (e.shape.empty()) return float64(values_[e.offset]);
+    double* values = new double[e.size];
+    nb::capsule owner(values, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+    std::memcpy(values, &values_[e.offset], e.size * sizeof(double));
+    return nb::cast(nb::ndarray<nb::numpy, double>(values, e.shape.size(), e.shape.data(), owner));
+  }
+
+  bool newton_;
+  std::vector<double> values_;
+  std::vector<nb::object> cache_;
+};
+
 }  // namespace
 
 void bind_csv_format(nb::module_& m);
+void bind_forward_kinematics(nb::module_& m);
 
 NB_MODULE(_core, m) {
   m.doc() = "paradyn's C++ core: the inverse model of the 3-DOF parallel robot with prismatic actuators.";
@@ -301,6 +433,15 @@ NB_MODULE(_core, m) {
       .def("home_elevation", &Model::home_elevation, "leg"_a, "beta_i of active leg 0, 1, 2 (rad)");
 
   bind_csv_format(m);
+  bind_forward_kinematics(m);
+  nb::class_<OneSample>(m, "OneSample", "One evaluated sample: its outputs by name, each array made when first read.")
+      .def("__getitem__", &OneSample::get)
+      .def("__len__", &OneSample::size)
+      .def("__iter__", &OneSample::iter);
+  m.def("evaluate_one", &OneSample::evaluate, "model"_a, "q"_a.noconvert(), "qd"_a.noconvert(), "qdd"_a.noconvert(),
+        "newton_euler"_a = false,
+        "Evaluate one sample (float64 arrays of shape (3,), no conversion); returns (OneSample, None), or "
+        "(None, (leg, reason)) when it fails.");
   m.def("evaluate_batch", &evaluate_batch, "model"_a, "q"_a, "qd"_a, "qdd"_a, "method"_a = "virtual_powers",
         "threads"_a = 0,
         "Evaluate N samples over `threads` threads (0: all cores); returns (dict of arrays with a leading "

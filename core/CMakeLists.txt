@@ -32,6 +32,11 @@ add_library(paradyn
   src/energy.cpp
   src/newton_euler.cpp
   src/diagnostics.cpp
+  src/forward_kinematics.cpp
+  src/forward_rates.cpp
+  src/assembly_modes.cpp
+  src/workspace.cpp
+  src/payload.cpp
 )
 add_library(paradyn::paradyn ALIAS paradyn)
 target_include_directories(paradyn PUBLIC
@@ -44,6 +49,28 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(paradyn PRIVATE -Wall -Wextra -Wpedantic)
 endif()
 
+# cmake --install: the headers, the library and the CMake package
+# (find_package(paradyn) gives paradyn::paradyn). Off inside another build,
+# such as the Python extension's.
+option(PARADYN_INSTALL "Install the headers, the library and its CMake package" ${PARADYN_TOP_LEVEL})
+if(PARADYN_INSTALL)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  set(PARADYN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/paradyn)
+  install(TARGETS paradyn EXPORT paradynTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY include/paradyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT paradynTargets NAMESPACE paradyn:: DESTINATION ${PARADYN_CMAKE_DIR})
+  configure_package_config_file(cmake/paradynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/paradynConfig.cmake
+                                INSTALL_DESTINATION ${PARADYN_CMAKE_DIR})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/paradynConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/paradynConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/paradynConfigVersion.cmake
+          DESTINATION ${PARADYN_CMAKE_DIR})
+endif()
+
 if(PARADYN_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -53,8 +80,23 @@ if(PARADYN_BUILD_TESTS)
     tests/test_dynamics.cpp
     tests/test_newton_euler.cpp
     tests/test_diagnostics.cpp
+    tests/test_forward_kinematics.cpp
+    tests/test_assembly_modes.cpp
+    tests/test_workspace.cpp
+    tests/test_allocation.cpp
+    tests/test_threads.cpp
   )
-  target_link_libraries(paradyn_tests PRIVATE paradyn GTest::gtest_main)
+  find_package(Threads REQUIRED)
+  target_link_libraries(paradyn_tests PRIVATE paradyn GTest::gtest_main Threads::Threads)
   include(GoogleTest)
   gtest_discover_tests(paradyn_tests)
+
+  if(PARADYN_INSTALL)
+    add_test(NAME install_and_build_the_cpp_example
+             COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                     -DEXAMPLE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../examples/cpp
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_example
+                     -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_example.cmake)
+  endif()
 endif()

@@ -1,11 +1,18 @@
 #include "paradyn/energy.hpp"
 
 namespace paradyn {
+namespace {
+
+// The massless crosses: every term of theirs is an exact zero, left out.
+bool massless(const Chain& c, int k) { return c.mass[k] == 0.0 && c.inertia[k].isZero(0.0); }
+
+}  // namespace
 
 double kinetic_energy(const Data& data) {
   double energy = 0.0;
   for (const Chain& c : data.leg) {
     for (int k = 0; k < Chain::kBodies; ++k) {
+      if (massless(c, k)) continue;
       const Vec3 v = point_velocity(c, k, c.com[k]);
       energy += 0.5 * (c.mass[k] * v.squaredNorm() + c.omega[k].dot(c.inertia[k] * c.omega[k]));
     }
@@ -17,6 +24,7 @@ double potential_energy(const Model& model, const Data& data) {
   double energy = 0.0;
   for (const Chain& c : data.leg) {
     for (int k = 0; k < Chain::kBodies; ++k) {
+      if (massless(c, k)) continue;
       energy += c.mass[k] * model.gravity() * (c.origin[k] + c.com[k])(2);
     }
   }
@@ -28,6 +36,7 @@ double mechanical_power(const Model& model, const Data& data) {
   double power = 0.0;
   for (const Chain& c : data.leg) {
     for (int k = 0; k < Chain::kBodies; ++k) {
+      if (massless(c, k)) continue;
       const Vec3& omega = c.omega[k];
       const Vec3 v = point_velocity(c, k, c.com[k]);
       const Vec3 a = point_acceleration(c, k, c.com[k]);

@@ -11,25 +11,59 @@ namespace {
 constexpr double kDegenerateLength = 1e-9;
 constexpr double kSingularHooke = 1e-9;
 
-Mat3 rotation(const Vec3& axis, double angle) {
-  return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+// Rot(axis, angle) from the angle's cosine c and sine s, as Eigen's
+// AngleAxis forms it: c 1 + s [axis]x + (1 - c) axis axis^T. Results are
+// written in place, here and below: a returned matrix would be copied.
+void rotation(const Vec3& axis, double c, double s, Mat3& r) {
+  const Vec3 sin_axis = s * axis;
+  const Vec3 cos1_axis = (1.0 - c) * axis;
+  r(0, 1) = cos1_axis(0) * axis(1) - sin_axis(2);
+  r(1, 0) = cos1_axis(0) * axis(1) + sin_axis(2);
+  r(0, 2) = cos1_axis(0) * axis(2) + sin_axis(1);
+  r(2, 0) = cos1_axis(0) * axis(2) - sin_axis(1);
+  r(1, 2) = cos1_axis(1) * axis(2) - sin_axis(0);
+  r(2, 1) = cos1_axis(1) * axis(2) + sin_axis(0);
+  r.diagonal() = cos1_axis.cwiseProduct(axis).array() + c;
 }
 
-// Axisymmetric body about axis n: I_t (1 - n n^T) + I_a n n^T.
-Mat3 axial_inertia(const AxialBody& body, const Vec3& n) {
-  const Mat3 nnT = n * n.transpose();
-  return body.inertia_transverse * (Mat3::Identity() - nnT) + body.inertia_axial * nnT;
+// R = Rx(alpha1) Ry(alpha2), each entry the one non-zero term of the product
+// of the two AngleAxis matrices, rounded as they are (their 1 along their own
+// axis is (1 - c) + c).
+void platform_rotation(double alpha1, double alpha2, Mat3& R) {
+  const double c1 = std::cos(alpha1), s1 = std::sin(alpha1);
+  const double c2 = std::cos(alpha2), s2 = std::sin(alpha2);
+  const double one1 = (1.0 - c1) + c1, one2 = (1.0 - c2) + c2;
+  R << one1 * c2, 0.0, one1 * s2,
+       s1 * s2, c1 * one2, -(s1 * c2),
+       -(c1 * s2), s1 * one2, c1 * c2;
+}
+
+// Axisymmetric body about axis n: I_t (1 - n n^T) + I_a n n^T, symmetric.
+void axial_inertia(const AxialBody& body, const Vec3& n, Mat3& inertia) {
+  for (int a = 0; a < 3; ++a) {
+    for (int b = a; b < 3; ++b) {
+      const double nn = n(a) * n(b);
+      inertia(a, b) = inertia(b, a) = body.inertia_transverse * ((a == b ? 1.0 : 0.0) - nn) + body.inertia_axial * nn;
+    }
+  }
 }
 
 void place_leg_D(const Model& model, Data& data) {
   const Mat3& R = data.platform_rotation;
   const Vec3 G(0.0, 0.0, data.q(0));
   Chain& d = data.leg[kLegD];
-  d.origin = {G - model.parameters().passive_link_length * Vec3::UnitZ(), G, G};  // D1, D2 = G, G
-  d.axis = {Vec3::UnitZ(), Vec3::UnitX(), R.col(1)};  // R.col(1) = Rx(alpha1) y0
+  d.origin[0] = G - model.parameters().passive_link_length * Vec3::UnitZ();  // D1
+  d.origin[1] = d.origin[2] = G;                                              // D2 = G
+  d.axis[0] = Vec3::UnitZ();
+  d.axis[1] = Vec3::UnitX();
+  d.axis[2] = R.col(1);  // Rx(alpha1) y0
   d.mass = {model.passive_link_mass(), 0.0, model.platform_mass()};
-  d.com = {Vec3::Zero(), Vec3::Zero(), R * model.platform_com()};
-  d.inertia = {Mat3::Zero(), Mat3::Zero(), R * model.platform_inertia() * R.transpose()};
+  d.com[0].setZero();
+  d.com[1].setZero();
+  d.com[2] = R * model.platform_com();
+  d.inertia[0].setZero();
+  d.inertia[1].setZero();
+  d.inertia[2] = Mat3(R * model.platform_inertia() * R.transpose());  // Mat3(): as Eigen sums a new product
 }
 
 Status place_active_leg(const Model& model, Data& data, int i) {
@@ -59,17 +93,28 @@ Status place_active_leg(const Model& model, Data& data, int i) {
   data.phi21(i) = phi21;
   data.stroke(i) = length - p.cylinder_offset - p.piston_length;  // lambda32
 
-  data.cross_rotation[i] = rotation(e, phi10);
-  const Vec3 second_axis = data.cross_rotation[i] * t;
-  data.leg_rotation[i] = data.cross_rotation[i] * rotation(t, phi21);
+  rotation(e, std::cos(phi10), std::sin(phi10), data.cross_rotation[i]);
+  // phi21 = psi - beta_i: its cosine and sine from psi's, (-n_e, sin psi),
+  // and the home axis n0 = (-cos beta_i, 0, sin beta_i) in (e, t, z0).
+  const double cos_beta = -model.home_axis(i).dot(e);
+  const double sin_beta = model.home_axis(i)(2);
+  Mat3 phi21_rotation;
+  rotation(t, sin_psi * sin_beta - n_e * cos_beta, sin_psi * cos_beta + n_e * sin_beta, phi21_rotation);
+  data.leg_rotation[i].noalias() = data.cross_rotation[i] * phi21_rotation;
 
   Chain& c = data.leg[i];
-  const Vec3 A3 = A1 + (p.cylinder_offset + data.stroke(i)) * n;
-  c.origin = {A1, A1, A3};
-  c.axis = {e, second_axis, n};
+  c.origin[0] = c.origin[1] = A1;
+  c.origin[2] = A1 + (p.cylinder_offset + data.stroke(i)) * n;  // A3
+  c.axis[0] = e;
+  c.axis[1].noalias() = data.cross_rotation[i] * t;  // the cross's second axis
+  c.axis[2] = n;
   c.mass = {0.0, model.cylinder().mass, model.piston().mass};
-  c.com = {Vec3::Zero(), model.cylinder().com * n, model.piston().com * n};
-  c.inertia = {Mat3::Zero(), axial_inertia(model.cylinder(), n), axial_inertia(model.piston(), n)};
+  c.com[0].setZero();
+  c.com[1] = model.cylinder().com * n;
+  c.com[2] = model.piston().com * n;
+  c.inertia[0].setZero();
+  axial_inertia(model.cylinder(), n, c.inertia[1]);
+  axial_inertia(model.piston(), n, c.inertia[2]);
   return Status::ok;
 }
 
@@ -82,7 +127,7 @@ Status positions(const Model& model, Data& data, const Vec3& q) {
   // eq. (6)-(8): the passive leg fixes lambda_D = z - l1 - l6 and the
   // platform's orientation a^T = (theta2 theta1)^T = Rx(alpha1) Ry(alpha2).
   data.lambda_D = q(0) - model.home_height();
-  data.platform_rotation = rotation(Vec3::UnitX(), q(1)) * rotation(Vec3::UnitY(), q(2));
+  platform_rotation(q(1), q(2), data.platform_rotation);
   place_leg_D(model, data);
   for (int i = 0; i < kActiveLegs; ++i) {
     const Status status = place_active_leg(model, data, i);

@@ -113,8 +113,24 @@ class Results(Mapping):
         return f"Results({', '.join(self._arrays)})"
 
 
+def _real_array(name: str, value) -> np.ndarray:
+    """`value` as a C-contiguous float64 array, or MotionError naming `name`.
+
+    Booleans, complex numbers (whose imaginary part a cast would drop),
+    strings, dates and ragged nested lists are refused rather than converted.
+    """
+    try:
+        array = np.asarray(value)
+        if array.dtype.kind not in "fiuO":
+            raise TypeError(f"dtype {array.dtype}")
+        return np.ascontiguousarray(array, dtype=np.float64)
+    except (TypeError, ValueError, OverflowError) as error:
+        reason = " ".join(str(error).split())
+        raise MotionError(f"{name}: expected an array of real numbers ({reason})") from None
+
+
 def _samples(name: str, value) -> np.ndarray:
-    array = np.ascontiguousarray(value, dtype=np.float64)
+    array = _real_array(name, value)
     if array.ndim != 2 or array.shape[1] != 3:
         raise MotionError(f"{name}: expected shape (N, 3), got {array.shape}")
     return array
@@ -202,16 +218,23 @@ class Robot:
 
         Raises
         ------
+        MotionError
+            When an array is not real numbers (booleans, complex numbers and
+            strings are refused), has the wrong shape, or `t` is not finite.
         PoseError
             When a sample is a pose the legs cannot take (degenerate leg axis,
-            singular Hooke joint or Jacobian), naming its time and leg.
+            singular Hooke joint or Jacobian), holds a NaN or an infinity, or
+            overflows to a non-finite output, naming its time and leg.
         """
         q, qd, qdd = _samples("q", q), _samples("qd", qd), _samples("qdd", qdd)
         if not (len(q) == len(qd) == len(qdd)):
             raise MotionError(f"q, qd, qdd: different numbers of samples ({len(q)}, {len(qd)}, {len(qdd)})")
-        t = np.arange(len(q), dtype=np.float64) if t is None else np.asarray(t, dtype=np.float64)
+        t = np.arange(len(q), dtype=np.float64) if t is None else _real_array("t", t)
         if t.shape != (len(q),):
             raise MotionError(f"t: expected shape ({len(q)},), got {t.shape}")
+        if not np.isfinite(t).all():
+            i = int(np.argmin(np.isfinite(t)))
+            raise MotionError(f"t[{i}]: not finite ({float(t[i])!r})")
         if method not in METHODS:
             raise ValueError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
         if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int) or threads < 1):
@@ -221,14 +244,29 @@ class Robot:
             index, leg, reason = failure
             where = f"t = {t[index]:.6g} s (sample {index})" + (f", leg {leg}" if leg else "")
             raise PoseError(f"{where}: {reason}")
+        # The bindings also fail a sample whose outputs overflowed (e.g. a
+        # Newton-Euler residual): "<output> not finite (inputs too large)".
         return Results({"t": t, "q": q, "qd": qd, "qdd": qdd, **arrays})
 
     def evaluate_one(self, q, qd, qdd, *, method="virtual_powers") -> Results:
-        """One sample: ``q, qd, qdd`` of shape (3,); arrays without a sample axis."""
-        one = [_samples(name, np.reshape(np.asarray(v, dtype=np.float64), (1, -1)))
-               for name, v in (("q", q), ("qd", qd), ("qdd", qdd))]
-        batch = self.evaluate(*one, method=method, threads=1)
-        return Results({name: value[0] for name, value in batch.items()})
+        """One sample: ``q, qd, qdd`` of shape (3,); arrays without a sample axis.
+
+        The same keys and values as a row of :meth:`evaluate`; each array is
+        made when first read, so that a call costs a few microseconds.
+        """
+        newton = method == "newton_euler"
+        try:
+            sample, failure = _core.evaluate_one(self._model, q, qd, qdd, newton)
+        except TypeError:  # not float64 arrays of shape (3,): convert them, or name the culprit
+            q, qd, qdd = (_samples(name, np.reshape(_real_array(name, v), (1, -1)))[0]
+                          for name, v in (("q", q), ("qd", qd), ("qdd", qdd)))
+            sample, failure = _core.evaluate_one(self._model, q, qd, qdd, newton)
+        if method not in METHODS:
+            raise ValueError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
+        if failure is not None:
+            leg, reason = failure
+            raise PoseError("t = 0 s (sample 0)" + (f", leg {leg}" if leg else "") + f": {reason}")
+        return Results(sample)
 
     def run(self, motion: Motion, *, method="virtual_powers", threads=None) -> Results:
         """Evaluate a :class:`Motion` (``t``, ``q``, ``qd``, ``qdd``); see :meth:`evaluate`."""

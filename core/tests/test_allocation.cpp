@@ -1,0 +1,144 @@
+// Real-time safety: the per-sample algorithms never touch the heap, so that a
+// controller can call them in its loop. Every allocation of this test
+// program goes through the counters below: the global operator new and
+// delete and, with glibc, malloc and its family (Eigen allocates with malloc).
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "testing.hpp"
+
+namespace {
+
+std::atomic<long> heap_calls{0};
+thread_local bool counting = false;  // only on the test's thread, only while it asks
+
+void note() {
+  if (counting) ++heap_calls;
+}
+
+}  // namespace
+
+void* operator new(std::size_t size) {
+  note();
+  if (void* p = std::malloc(size > 0 ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  note();
+  return std::malloc(size > 0 ? size : 1);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
+void* operator new(std::size_t size, std::align_val_t align) {
+  note();
+  const std::size_t a = static_cast<std::size_t>(align);
+  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
+void operator delete(void* p) noexcept {
+  note();
+  std::free(p);
+}
+void operator delete[](void* p) noexcept { operator delete(p); }
+void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
+void operator delete[](void* p, std::size_t) noexcept { operator delete(p); }
+void operator delete(void* p, std::align_val_t) noexcept { operator delete(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { operator delete(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { operator delete(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { operator delete(p); }
+
+#ifdef __GLIBC__
+extern "C" {
+void* __libc_malloc(std::size_t) noexcept;
+void* __libc_calloc(std::size_t, std::size_t) noexcept;
+void* __libc_realloc(void*, std::size_t) noexcept;
+void __libc_free(void*) noexcept;
+
+void* malloc(std::size_t size) noexcept {
+  note();
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t count, std::size_t size) noexcept {
+  note();
+  return __libc_calloc(count, size);
+}
+void* realloc(void* p, std::size_t size) noexcept {
+  note();
+  return __libc_realloc(p, size);
+}
+void free(void* p) noexcept {
+  if (p) note();
+  __libc_free(p);
+}
+}
+#endif
+
+namespace paradyn {
+namespace {
+
+using testing::Random;
+
+// Heap calls made by `work` on this thread.
+template <typename Work>
+long heap_calls_during(Work work) {
+  const long before = heap_calls;
+  counting = true;
+  work();
+  counting = false;
+  return heap_calls - before;
+}
+
+void* volatile escape;  // keeps the compiler from leaving out the allocations below
+
+TEST(Allocation, CountersSeeTheHeap) {
+  EXPECT_GE(heap_calls_during([] {
+              double* p = new double(1.0);
+              escape = p;
+              delete p;
+            }),
+            2);
+#ifdef __GLIBC__
+  EXPECT_GE(heap_calls_during([] {
+              escape = std::malloc(64);
+              std::free(escape);
+            }),
+            2);
+#endif
+}
+
+TEST(Allocation, NoneInTheLoopOfTenThousandSamples) {
+  Random random(11);
+  const Model model(random.parameters());
+  std::vector<Vec3> q, qd, qdd;
+  for (int s = 0; s < 10000; ++s) {
+    q.push_back(random.pose(model));
+    qd.push_back(random.rates());
+    qdd.push_back(random.rates());
+  }
+  Data data(model);
+  Reactions reactions;
+  Diagnostics diag;
+  int failures = 0;
+  double sink = 0.0;
+  const long calls = heap_calls_during([&] {
+    for (size_t s = 0; s < q.size(); ++s) {
+      if (evaluate(model, data, q[s], qd[s], qdd[s]) != Status::ok) ++failures;
+      if (newton_euler(model, data, reactions) != Status::ok) ++failures;
+      diagnostics(model, data, diag);
+      sink += kinetic_energy(data) + potential_energy(model, data) + mechanical_power(model, data) +
+              newton_euler_residual(model, data, reactions);
+    }
+  });
+  EXPECT_EQ(calls, 0);
+  EXPECT_EQ(failures, 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+}  // namespace
+}  // namespace paradyn

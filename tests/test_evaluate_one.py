@@ -1,0 +1,67 @@
+"""Robot.evaluate_one: the keys and values of a row of the batch, whatever
+form the three vectors come in, and the batch's errors."""
+
+import numpy as np
+import pytest
+from conftest import random_motion, random_parameters
+
+import paradyn
+
+
+@pytest.mark.parametrize("method", paradyn.METHODS)
+def test_one_sample_is_a_row_of_the_batch(rng, method):
+    robot = paradyn.Robot(**random_parameters(rng))
+    q, qd, qdd = random_motion(rng, robot.home_height, 4)
+    batch = robot.evaluate(q, qd, qdd, method=method)
+    for s in range(len(q)):
+        one = robot.evaluate_one(q[s], qd[s], qdd[s], method=method)
+        assert list(one) == list(batch)
+        assert len(one) == len(batch)
+        assert one["t"] == 0.0 and type(one["t"]) is np.float64
+        for name in list(batch)[1:]:
+            expected = batch[name][s]
+            assert type(one[name]) is type(expected), name
+            assert np.shape(one[name]) == np.shape(expected), name
+            np.testing.assert_array_equal(one[name], expected, err_msg=name)
+
+
+def test_an_array_is_made_once_and_kept(paper_robot):
+    one = paper_robot.evaluate_one(np.array([0.8, 0.1, -0.1]), np.zeros(3), np.zeros(3))
+    assert one.force is one["force"]
+
+
+@pytest.mark.parametrize("convert", [list, tuple, lambda v: np.asarray(v, dtype=np.float32),
+                                     lambda v: np.reshape(v, (1, 3)), lambda v: np.repeat(v, 2)[::2]])
+def test_any_form_of_three_numbers_gives_the_same(paper_robot, convert):
+    # Values that float32 holds exactly.
+    q, qd, qdd = np.array([0.75, 0.125, -0.125]), np.array([0.25, 0.5, -0.5]), np.array([1.0, -1.0, 0.5])
+    expected = paper_robot.evaluate_one(q, qd, qdd)
+    one = paper_robot.evaluate_one(*(convert(v) for v in (q, qd, qdd)))
+    for name in expected:
+        np.testing.assert_array_equal(one[name], expected[name], err_msg=name)
+
+
+def test_unknown_keys(paper_robot):
+    one = paper_robot.evaluate_one([0.8, 0.0, 0.0], [0, 0, 0], [0, 0, 0])
+    with pytest.raises(KeyError):
+        one["ball_force"]  # Newton-Euler's only
+    with pytest.raises(AttributeError):
+        one.no_such_output
+    assert "force" in one and "ball_force" not in one
+
+
+@pytest.mark.parametrize("args, error, message", [
+    (([0.8, 0.0], [0, 0, 0], [0, 0, 0]), paradyn.MotionError, r"^q: expected shape \(N, 3\), got \(1, 2\)$"),
+    (([0.8, 0.0, 0.0], [0, 0, 0], ["a", 0, 0]), paradyn.MotionError, r"^qdd: expected an array of real numbers"),
+    (([0.8, 0.0, 0.0], [True, False, True], [0, 0, 0]), paradyn.MotionError, r"^qd: expected an array of real"),
+    (([0.8, np.nan, 0.0], [0, 0, 0], [0, 0, 0]), paradyn.PoseError,
+     r"^t = 0 s \(sample 0\): NaN or infinity in the platform motion$"),
+])
+def test_errors_are_the_batch_s(paper_robot, args, error, message):
+    with pytest.raises(error, match=message):
+        paper_robot.evaluate_one(*args)
+
+
+def test_an_unknown_method(paper_robot):
+    with pytest.raises(ValueError, match=r"^method: expected one of virtual_powers, newton_euler, got 'lagrange'$"):
+        paper_robot.evaluate_one(np.array([0.8, 0.0, 0.0]), np.zeros(3), np.zeros(3), method="lagrange")
