@@ -10,6 +10,7 @@ from .config import Config, load_config
 from .errors import ConfigError, MotionError, ParadynError, PoseError
 from .motion import Motion, cosine_motion, motion_from_arrays, read_motion_csv
 from .robot import METHODS, OUTPUTS, REACTIONS, Results, Robot
+from .workspace import assembly_modes, default_limits, forward_kinematics, forward_rates, workspace_map
 
 __version__ = "0.1.0"
 

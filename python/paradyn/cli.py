@@ -15,7 +15,8 @@ import sys
 
 import numpy as np
 
-from . import __version__
+from . import __version__, cli_view  # the module: cli_view imports this one
+from .cli_workspace import add_commands as add_workspace_commands
 from .config import load_config
 from .errors import ConfigError, LimitError, ParadynError, PoseError
 from .limits import Limits
@@ -48,6 +49,11 @@ examples:
   paradyn run                          the paper's example, into ./paradyn-out
   paradyn run robot.toml --out runs/1  your robot and trajectory
   paradyn run --help                   what a run computes and writes
+  paradyn report                       one self-contained HTML report
+  paradyn draw --time 1.5              a 3-D drawing of the robot at t = 1.5 s
+  paradyn animate --out robot.gif      the robot following the motion
+  paradyn fk 0.05 0.1 0.02             the poses of given strokes (every assembly mode)
+  paradyn workspace --out ws           the reachable workspace and its quality maps
 """
 
 _RUN_DESCRIPTION = """\
@@ -179,6 +185,8 @@ def _parser():
                           "(error, the default) or go on, report and flag the samples (warn)")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
     run.set_defaults(command=_run)
+    add_workspace_commands(commands)
+    cli_view.add_commands(commands)
     return parser
 
 

@@ -27,6 +27,7 @@ _QUANTITIES = {
     "force": ("Force", "$f_{32}$", "N"),
     "stroke": ("Stroke", r"$\lambda_{32}$", "m"),
     "stroke_rate": ("Stroke rate", "$v_{32}$", "m/s"),
+    "stroke_accel": ("Stroke acceleration", r"$\gamma_{32}$", "m/s$^2$"),
 }
 
 
@@ -65,6 +66,12 @@ def plot_stroke_rate(results, ax=None, *, legs=LEGS):
     """Actuator stroke rate ``v32`` (m/s) against time; parameters and return as
     for :func:`plot_power`."""
     return _plot_legs(results, "stroke_rate", ax, legs)
+
+
+def plot_stroke_accel(results, ax=None, *, legs=LEGS):
+    """Actuator stroke acceleration ``gamma32`` (m/s^2) against time; parameters
+    and return as for :func:`plot_power`."""
+    return _plot_legs(results, "stroke_accel", ax, legs)
 
 
 def save_plots(results, out_dir, *, title=None):
@@ -182,7 +189,10 @@ def _png(figure, title):
     if title:
         figure.suptitle(title, fontsize="medium", color="0.3")
     for ax in figure.axes:
-        ax.label_outer()  # panels sharing the time axis label it once, at the bottom
+        # Panels sharing the time axis label it once, at the bottom (their y axes keep their labels).
+        spec = ax.get_subplotspec()
+        if spec is not None and not spec.is_last_row() and len(ax.get_shared_x_axes().get_siblings(ax)) > 1:
+            ax.set_xlabel("")
     buffer = io.BytesIO()
     FigureCanvasAgg(figure).print_png(buffer)
     return buffer.getvalue()

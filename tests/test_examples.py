@@ -1,0 +1,74 @@
+"""The examples of examples/ run as a user runs them, each in a subprocess in
+a temporary folder, and give what they say."""
+
+import os
+import pathlib
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import paradyn
+from paradyn.results_csv import read_results_csv
+
+EXAMPLES = pathlib.Path(__file__).resolve().parent.parent / "examples"
+
+
+def run(*argv, cwd):
+    """Run `python argv...` in `cwd`; return its stdout, failing on a non-zero exit."""
+    done = subprocess.run([sys.executable, *map(str, argv)], cwd=cwd, capture_output=True, text=True,
+                          timeout=120, env={**os.environ, "MPLBACKEND": "Agg"})
+    assert done.returncode == 0, done.stderr
+    return done.stdout
+
+
+def test_paper_toml_sets_every_key_and_is_the_paper_s_example(tmp_path):
+    text = (EXAMPLES / "paper.toml").read_text(encoding="utf-8")
+    for key in ("platform_edge", "base_radius", "inertia_transverse", "inertia_axial", "com", "inertia",
+                "z_amplitude", "samples", "stroke_max", "on_limit", "singularity_condition"):
+        assert re.search(rf"^#? ?{key} = ", text, re.MULTILINE), key
+    run("-m", "paradyn", "run", EXAMPLES / "paper.toml", "--out", "paper", "--quiet", cwd=tmp_path)
+    run("-m", "paradyn", "run", "--out", "default", "--quiet", cwd=tmp_path)
+    paper, default = (tmp_path / name / "results.csv" for name in ("paper", "default"))
+    assert paper.read_bytes() == default.read_bytes()
+
+
+def test_csv_motion_example_follows_its_samples(tmp_path):
+    out = run("-m", "paradyn", "run", EXAMPLES / "csv_motion" / "config.toml", "--out", "out", "--quiet",
+              cwd=tmp_path)
+    assert "61 samples" in out
+    results = read_results_csv(tmp_path / "out" / "results.csv")
+    t = results["t"]
+    np.testing.assert_allclose(t, np.linspace(0.0, 3.0, 61), atol=1e-12)
+    # The quintic spline's rate of the sampled z = 0.75 + 0.08 (1 - cos(2 pi t / 3)).
+    w = 2 * np.pi / 3
+    np.testing.assert_allclose(results["z_dot"], 0.08 * w * np.sin(w * t), atol=2e-4)
+    assert np.all(results["force_A"] > 0)
+
+
+def test_design_study_plots_peak_power(tmp_path):
+    out = run(EXAMPLES / "design_study.py", "study.png", cwd=tmp_path)
+    robot = paradyn.Robot()
+    paper = np.abs(robot.run(paradyn.cosine_motion(np.linspace(0, 3, 301), home_height=robot.home_height))
+                   .power).max()
+    assert f"the paper's robot: {paper:.2f} W" in out
+    with Image.open(tmp_path / "study.png") as image:
+        assert image.format == "PNG" and image.size == (840, 624)
+
+
+def test_feed_forward_prints_the_forces_every_half_second(tmp_path):
+    out = run(EXAMPLES / "feed_forward.py", cwd=tmp_path)
+    rows = [line.split() for line in out.splitlines() if re.fullmatch(r"\s*[\d.]+(\s+-?[\d.]+){3}", line)]
+    assert [float(row[0]) for row in rows] == [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0]
+    robot = paradyn.Robot()
+    batch = robot.run(paradyn.cosine_motion([float(row[0]) for row in rows], home_height=robot.home_height))
+    np.testing.assert_allclose([[float(v) for v in row[1:]] for row in rows], batch.force, atol=1e-3)
+    assert "3001 ticks" in out
+
+
+@pytest.mark.parametrize("name", ["design_study.py", "feed_forward.py"])
+def test_examples_say_how_to_run_them(name):
+    assert f"python examples/{name}" in (EXAMPLES / name).read_text(encoding="utf-8")
