@@ -5,6 +5,8 @@ its JSON here. Prints a table, then one JSON object as the last line.
 
 What is timed (see docs/performance.md):
 
+* ``py_batch_lean_ns_1e5``: the same with ``outputs=LEAN_OUTPUTS`` (strokes,
+  rates, accelerations, forces, powers), what a design study reads;
 * ``py_batch_ns_<N>``: ``paradyn.Robot().evaluate(q, qd, qdd)`` on N random
   samples inside the workspace, all cores; median over repeats / N.
 * ``py_single_us``: ``Robot.evaluate_one(q, qd, qdd)`` on float64 arrays of
@@ -47,14 +49,19 @@ def random_motion(robot, n, seed=20261212):
     return q, qd, qdd
 
 
-def batch_ns(robot, n, repeats, threads=None):
+# What a design study or a sizing run reads: the actuators' strokes, rates,
+# accelerations, forces and powers.
+LEAN_OUTPUTS = ("stroke", "stroke_rate", "stroke_accel", "force", "power")
+
+
+def batch_ns(robot, n, repeats, threads=None, outputs=None):
     """Median ns per sample of Robot.evaluate on n samples, after one warm-up call."""
     q, qd, qdd = random_motion(robot, n)
-    robot.evaluate(q, qd, qdd, threads=threads)
+    robot.evaluate(q, qd, qdd, threads=threads, outputs=outputs)
     times = []
     for _ in range(repeats):
         start = time.perf_counter()
-        results = robot.evaluate(q, qd, qdd, threads=threads)
+        results = robot.evaluate(q, qd, qdd, threads=threads, outputs=outputs)
         times.append(time.perf_counter() - start)
         del results  # as a caller that keeps one result at a time
     return 1e9 * statistics.median(times) / n
@@ -176,9 +183,11 @@ def main():
             result[f"{name}_stages_ns"] = {k[:-3]: v for k, v in cpp.items() if k.endswith("_ns") and k != "timer_ns"}
     for key, n in sizes.items():
         result[f"py_batch_ns_{key}"] = batch_ns(robot, n, repeats[key])
+    result["py_batch_lean_ns_1e5"] = batch_ns(robot, sizes["1e5"], repeats["1e5"], outputs=LEAN_OUTPUTS)
     result["py_single_us"] = single_us(robot, 300 if quick else 5000)
     result["pinocchio_ns"] = pinocchio_ns(robot, 200 if quick else 2000)
     result["ratio_vs_pinocchio"] = result["pinocchio_ns"] / result["py_batch_ns_1e5"]
+    result["ratio_vs_pinocchio_lean"] = result["pinocchio_ns"] / result["py_batch_lean_ns_1e5"]
     if "cpp_pipeline_ns" in result:
         result["ratio_vs_pinocchio_cpp"] = result["pinocchio_ns"] / result["cpp_pipeline_ns"]
     peak, arrays = peak_memory(sizes["1e6"])
@@ -200,9 +209,12 @@ def main():
         rows.append((f"Python batch, N = {n:,}", result[f"py_batch_ns_{key}"], "ns/sample",
                      "<= 300" if key == "1e5" else ""))
     rows += [
+        (f"Python batch, N = {sizes['1e5']:,}, actuator outputs only", result["py_batch_lean_ns_1e5"],
+         "ns/sample", ""),
         ("Python evaluate_one", result["py_single_us"], "µs", "<= 5"),
         ("Pinocchio (rnea + constraint Jacobians + solve)", result["pinocchio_ns"], "ns/sample", ""),
         (f"  Pinocchio / Python batch at N = {sizes['1e5']:,}", result["ratio_vs_pinocchio"], "x", ">= 30"),
+        ("  Pinocchio / Python batch, actuator outputs only", result["ratio_vs_pinocchio_lean"], "x", ""),
         ("  Pinocchio / C++ pipeline", result.get("ratio_vs_pinocchio_cpp"), "x", ""),
         (f"Batch of {sizes['1e6']:,}: peak memory", peak, "MB", ""),
         ("  its results", arrays, "MB", ""),

@@ -43,7 +43,8 @@ struct Output {
   const char* name;
   std::vector<size_t> shape;
   void (*write)(const Sample&, double*);
-  bool reactions = false;
+  bool reactions = false;    // needs the Newton-Euler method
+  bool diagnostics = false;  // needs diagnostics() of the sample
   size_t size() const {
     size_t n = 1;
     for (size_t s : shape) n *= s;
@@ -136,11 +137,11 @@ const std::vector<Output>& outputs() {
              for (int k = 0; k < 3; ++k) o[12 * j + 3 * c + k] = s.data.virtual_rates[c](k, j);
        }},
       // Diagnostics: closeness to singularities and the angles joint limits bound.
-      {"jacobian_cond", {}, [](S s, double* o) { *o = s.diagnostics.jacobian_condition; }},
-      {"leg_cond", {3}, [](S s, double* o) { put(o, s.diagnostics.leg_condition); }},
-      {"hooke_angle", {3}, [](S s, double* o) { put(o, s.diagnostics.hooke_angle); }},
-      {"ball_angle", {3}, [](S s, double* o) { put(o, s.diagnostics.ball_angle); }},
-      {"platform_tilt", {}, [](S s, double* o) { *o = s.diagnostics.platform_tilt; }},
+      {"jacobian_cond", {}, [](S s, double* o) { *o = s.diagnostics.jacobian_condition; }, false, true},
+      {"leg_cond", {3}, [](S s, double* o) { put(o, s.diagnostics.leg_condition); }, false, true},
+      {"hooke_angle", {3}, [](S s, double* o) { put(o, s.diagnostics.hooke_angle); }, false, true},
+      {"ball_angle", {3}, [](S s, double* o) { put(o, s.diagnostics.ball_angle); }, false, true},
+      {"platform_tilt", {}, [](S s, double* o) { *o = s.diagnostics.platform_tilt; }, false, true},
       {"kinetic_energy", {}, [](S s, double* o) { *o = kinetic_energy(s.data); }},
       {"potential_energy", {}, [](S s, double* o) { *o = potential_energy(s.model, s.data); }},
       {"mechanical_power", {}, [](S s, double* o) { *o = mechanical_power(s.model, s.data); }},
@@ -163,14 +164,14 @@ const std::vector<Output>& outputs() {
 // The whole inverse model of one sample, as the outputs read it. With
 // Newton-Euler, the actuator forces and powers are that method's.
 Status evaluate_sample(const Model& model, Data& data, Diagnostics& diag, Reactions& reactions, const Vec3& q,
-                       const Vec3& qd, const Vec3& qdd, bool newton) {
+                       const Vec3& qd, const Vec3& qdd, bool newton, bool with_diagnostics = true) {
   Status status = evaluate(model, data, q, qd, qdd);
   if (status == Status::ok && newton) {
     status = newton_euler(model, data, reactions);
     data.force = reactions.actuator_force;
     data.power = data.force.cwiseProduct(data.stroke_rate);
   }
-  if (status == Status::ok) diagnostics(model, data, diag);
+  if (status == Status::ok && with_diagnostics) diagnostics(model, data, diag);
   return status;
 }
 
@@ -191,7 +192,7 @@ bool all_finite(const double* values, size_t count) {
 
 // The core checks its forces and powers; an output that overflowed elsewhere
 // (a Newton-Euler residual, an energy) fails the sample too.
-std::string not_finite(const char* name) { return std::string(name) + " not finite (inputs too large)"; }
+std::string not_finite(const char* name) { return std::string(name) + " not finite (inputs or parameters too large)"; }
 
 struct Failure {
   size_t index = SIZE_MAX;
@@ -215,10 +216,12 @@ Failure evaluate_range(const Model& model, const double* q, const double* qd, co
   Diagnostics diag;
   Reactions reactions{};
   const Sample sample{model, data, diag, reactions};
+  const bool with_diagnostics =
+      std::any_of(columns.begin(), columns.end(), [](const Column& c) { return c.output->diagnostics; });
   for (size_t s = begin; s < end; ++s) {
     const Status status = evaluate_sample(model, data, diag, reactions, Eigen::Map<const Vec3>(q + 3 * s),
                                           Eigen::Map<const Vec3>(qd + 3 * s), Eigen::Map<const Vec3>(qdd + 3 * s),
-                                          newton);
+                                          newton, with_diagnostics);
     if (status != Status::ok) return {s, data.failed_leg, status};
     for (Column& c : columns) {
       const size_t size = c.output->size();
@@ -230,20 +233,33 @@ Failure evaluate_range(const Model& model, const double* q, const double* qd, co
   return {};
 }
 
-// Evaluates every sample, split over `threads` threads (0: all cores); returns
-// the named arrays and, when a sample fails, (index, leg, reason) of the
-// first failure (the arrays are then incomplete).
+// Evaluates every sample, split over `threads` threads (0: all cores), into
+// the named outputs (None: all of the method's); returns the arrays and, when
+// a sample fails, (index, leg, reason) of the first failure (the arrays are
+// then incomplete). Fewer outputs cost less: diagnostics only run for theirs.
 nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd, const std::string& method,
-                         unsigned threads) {
+                         unsigned threads, std::optional<std::vector<std::string>> names) {
   const size_t n = q.shape(0);
   if (qd.shape(0) != n || qdd.shape(0) != n) {
     throw std::invalid_argument("q, qd and qdd must have the same number of samples");
   }
   const bool newton = newton_method(method);
+  if (names) {
+    for (const std::string& name : *names) {
+      const auto& table = outputs();
+      const auto found = std::find_if(table.begin(), table.end(), [&](const Output& o) { return name == o.name; });
+      if (found == table.end() || (found->reactions && !newton)) {
+        throw std::invalid_argument("outputs: unknown output '" + name + "' for method '" + method + "'");
+      }
+    }
+  }
+  const auto wanted = [&](const Output& o) {
+    return names ? std::find(names->begin(), names->end(), o.name) != names->end() : newton || !o.reactions;
+  };
   std::vector<Column> columns;
   nb::dict result;
   for (const Output& o : outputs()) {
-    if (o.reactions && !newton) continue;
+    if (!wanted(o)) continue;
     const size_t count = n * o.size();
     double* buffer = new double[count > 0 ? count : 1];
     nb::capsule owner(buffer, [](void* p) noexcept { delete[] static_cast<double*>(p); });
@@ -443,7 +459,7 @@ NB_MODULE(_core, m) {
         "Evaluate one sample (float64 arrays of shape (3,), no conversion); returns (OneSample, None), or "
         "(None, (leg, reason)) when it fails.");
   m.def("evaluate_batch", &evaluate_batch, "model"_a, "q"_a, "qd"_a, "qdd"_a, "method"_a = "virtual_powers",
-        "threads"_a = 0,
-        "Evaluate N samples over `threads` threads (0: all cores); returns (dict of arrays with a leading "
-        "sample axis, failure as (index, leg, reason) or None).");
+        "threads"_a = 0, "outputs"_a = nb::none(),
+        "Evaluate N samples over `threads` threads (0: all cores) into the named outputs (None: all); returns "
+        "(dict of arrays with a leading sample axis, failure as (index, leg, reason) or None).");
 }

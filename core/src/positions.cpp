@@ -1,6 +1,5 @@
 #include <cmath>
 
-
 #include "paradyn/algorithms.hpp"
 
 namespace paradyn {
@@ -11,9 +10,8 @@ namespace {
 constexpr double kDegenerateLength = 1e-9;
 constexpr double kSingularHooke = 1e-9;
 
-// Rot(axis, angle) from the angle's cosine c and sine s, as Eigen's
-// AngleAxis forms it: c 1 + s [axis]x + (1 - c) axis axis^T. Results are
-// written in place, here and below: a returned matrix would be copied.
+// Rot(axis, angle) from the angle's cosine c and sine s (Rodrigues):
+// c 1 + s [axis]x + (1 - c) axis axis^T, written in place.
 void rotation(const Vec3& axis, double c, double s, Mat3& r) {
   const Vec3 sin_axis = s * axis;
   const Vec3 cos1_axis = (1.0 - c) * axis;
@@ -26,16 +24,13 @@ void rotation(const Vec3& axis, double c, double s, Mat3& r) {
   r.diagonal() = cos1_axis.cwiseProduct(axis).array() + c;
 }
 
-// R = Rx(alpha1) Ry(alpha2), each entry the one non-zero term of the product
-// of the two AngleAxis matrices, rounded as they are (their 1 along their own
-// axis is (1 - c) + c).
+// R = Rx(alpha1) Ry(alpha2), multiplied out.
 void platform_rotation(double alpha1, double alpha2, Mat3& R) {
   const double c1 = std::cos(alpha1), s1 = std::sin(alpha1);
   const double c2 = std::cos(alpha2), s2 = std::sin(alpha2);
-  const double one1 = (1.0 - c1) + c1, one2 = (1.0 - c2) + c2;
-  R << one1 * c2, 0.0, one1 * s2,
-       s1 * s2, c1 * one2, -(s1 * c2),
-       -(c1 * s2), s1 * one2, c1 * c2;
+  R << c2, 0.0, s2,
+       s1 * s2, c1, -s1 * c2,
+       -c1 * s2, s1, c1 * c2;
 }
 
 // Axisymmetric body about axis n: I_t (1 - n n^T) + I_a n n^T, symmetric.
@@ -63,7 +58,7 @@ void place_leg_D(const Model& model, Data& data) {
   d.com[2] = R * model.platform_com();
   d.inertia[0].setZero();
   d.inertia[1].setZero();
-  d.inertia[2] = Mat3(R * model.platform_inertia() * R.transpose());  // Mat3(): as Eigen sums a new product
+  d.inertia[2].noalias() = R * model.platform_inertia() * R.transpose();
 }
 
 Status place_active_leg(const Model& model, Data& data, int i) {
@@ -85,7 +80,7 @@ Status place_active_leg(const Model& model, Data& data, int i) {
   // psi = beta_i + phi21, on the branch sin psi > 0 that holds the home pose.
   const double n_e = n.dot(e);
   const double n_t = n.dot(t);
-  const double sin_psi = std::hypot(n_t, n(2));
+  const double sin_psi = std::sqrt(n_t * n_t + n(2) * n(2));  // |n| = 1: no overflow
   if (!(sin_psi > kSingularHooke)) return Status::singular_hooke_joint;
   const double phi10 = std::atan2(-n_t, n(2));
   const double phi21 = std::atan2(sin_psi, -n_e) - model.home_elevation(i);
@@ -93,9 +88,11 @@ Status place_active_leg(const Model& model, Data& data, int i) {
   data.phi21(i) = phi21;
   data.stroke(i) = length - p.cylinder_offset - p.piston_length;  // lambda32
 
-  rotation(e, std::cos(phi10), std::sin(phi10), data.cross_rotation[i]);
-  // phi21 = psi - beta_i: its cosine and sine from psi's, (-n_e, sin psi),
-  // and the home axis n0 = (-cos beta_i, 0, sin beta_i) in (e, t, z0).
+  // The rotations from the axis's components rather than from the angles:
+  // cos phi10 = n_z / sin psi, sin phi10 = -n_t / sin psi; phi21 = psi - beta_i
+  // with (cos psi, sin psi) = (-n_e, sin psi) and the home axis
+  // n0 = (-cos beta_i, 0, sin beta_i) in (e, t, z0).
+  rotation(e, n(2) / sin_psi, -n_t / sin_psi, data.cross_rotation[i]);
   const double cos_beta = -model.home_axis(i).dot(e);
   const double sin_beta = model.home_axis(i)(2);
   Mat3 phi21_rotation;

@@ -192,7 +192,7 @@ class Robot:
         """l0 (m), given or derived from beta."""
         return self._model.base_radius
 
-    def evaluate(self, q, qd, qdd, t=None, *, method="virtual_powers", threads=None) -> Results:
+    def evaluate(self, q, qd, qdd, t=None, *, method="virtual_powers", threads=None, outputs=None) -> Results:
         """Inverse kinematics and dynamics of N samples.
 
         Parameters
@@ -209,6 +209,11 @@ class Robot:
         threads : int, optional
             Threads to split the samples over; default all cores. The results
             do not depend on it.
+        outputs : sequence of str, optional
+            Only these outputs (names of :data:`OUTPUTS`, or of
+            :data:`REACTIONS` with Newton-Euler); default all. Fewer outputs
+            are faster: a design study asking for ``("force", "power")``
+            skips filling the rest.
 
         Returns
         -------
@@ -239,13 +244,19 @@ class Robot:
             raise ValueError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
         if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int) or threads < 1):
             raise ValueError(f"threads: expected a positive integer, got {threads!r}")
-        arrays, failure = _core.evaluate_batch(self._model, q, qd, qdd, method, threads or 0)
+        if outputs is not None:
+            outputs = [outputs] if isinstance(outputs, str) else list(outputs)
+            known = {*OUTPUTS, *(REACTIONS if method == "newton_euler" else ())}
+            unknown = [name for name in outputs if name not in known]
+            if unknown:
+                raise ValueError(f"outputs: unknown output {unknown[0]!r} for method {method!r}")
+        arrays, failure = _core.evaluate_batch(self._model, q, qd, qdd, method, threads or 0, outputs)
         if failure is not None:
             index, leg, reason = failure
             where = f"t = {t[index]:.6g} s (sample {index})" + (f", leg {leg}" if leg else "")
             raise PoseError(f"{where}: {reason}")
         # The bindings also fail a sample whose outputs overflowed (e.g. a
-        # Newton-Euler residual): "<output> not finite (inputs too large)".
+        # Newton-Euler residual): "<output> not finite (inputs or parameters too large)".
         return Results({"t": t, "q": q, "qd": qd, "qdd": qdd, **arrays})
 
     def evaluate_one(self, q, qd, qdd, *, method="virtual_powers") -> Results:
@@ -268,9 +279,10 @@ class Robot:
             raise PoseError("t = 0 s (sample 0)" + (f", leg {leg}" if leg else "") + f": {reason}")
         return Results(sample)
 
-    def run(self, motion: Motion, *, method="virtual_powers", threads=None) -> Results:
+    def run(self, motion: Motion, *, method="virtual_powers", threads=None, outputs=None) -> Results:
         """Evaluate a :class:`Motion` (``t``, ``q``, ``qd``, ``qdd``); see :meth:`evaluate`."""
-        return self.evaluate(motion.q, motion.qd, motion.qdd, t=motion.t, method=method, threads=threads)
+        return self.evaluate(motion.q, motion.qd, motion.qdd, t=motion.t, method=method, threads=threads,
+                             outputs=outputs)
 
 
 def _parameter_value(name: str, value):

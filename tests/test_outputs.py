@@ -1,0 +1,31 @@
+"""A subset of the outputs: the same values as the full batch, and no others."""
+
+import numpy as np
+import pytest
+from conftest import random_motion
+
+import paradyn
+
+
+def test_subset_has_the_values_of_the_full_batch(paper_robot, rng):
+    q, qd, qdd = random_motion(rng, paper_robot.home_height, 500)
+    full = paper_robot.evaluate(q, qd, qdd, method="newton_euler")
+    for names in (("force",), ("force", "power", "jacobian_cond"), ("ball_force", "leg_rotation")):
+        part = paper_robot.evaluate(q, qd, qdd, method="newton_euler", outputs=names)
+        assert set(part) == {"t", "q", "qd", "qdd", *names}
+        for name in names:
+            assert part[name].tobytes() == full[name].tobytes(), name
+
+
+def test_outputs_are_the_documented_ones(paper_robot, rng):
+    q, qd, qdd = random_motion(rng, paper_robot.home_height, 3)
+    assert set(paper_robot.evaluate(q, qd, qdd)) == {"t", "q", "qd", "qdd", *paradyn.OUTPUTS}
+    newton = paper_robot.evaluate(q, qd, qdd, method="newton_euler")
+    assert set(newton) == {"t", "q", "qd", "qdd", *paradyn.OUTPUTS, *paradyn.REACTIONS}
+
+
+@pytest.mark.parametrize("names, method", [(("forces",), "virtual_powers"), (("ball_force",), "virtual_powers")])
+def test_unknown_outputs_are_refused(paper_robot, names, method):
+    q = np.array([[paper_robot.home_height, 0.0, 0.0]])
+    with pytest.raises(ValueError, match=f"outputs: unknown output '{names[0]}'"):
+        paper_robot.evaluate(q, 0 * q, 0 * q, method=method, outputs=names)
