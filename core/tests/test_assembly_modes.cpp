@@ -15,16 +15,8 @@ namespace paradyn {
 namespace {
 
 using testing::Random;
-
-double pose_error(const Vec3& a, const Vec3& b) {
-  return std::max({std::abs(a(0) - b(0)), std::abs(wrap_angle(a(1) - b(1))), std::abs(wrap_angle(a(2) - b(2)))});
-}
-
-Vec3 strokes_at(const Model& model, const Vec3& q) {
-  Data data(model);
-  if (positions(model, data, q) != Status::ok) throw std::runtime_error("pose out of reach");
-  return data.stroke;
-}
+using testing::pose_error;
+using testing::strokes_at;
 
 // Index of the listed mode within `tolerance` of q, or -1.
 int find(const AssemblyModes& modes, const Vec3& q, double tolerance) {

@@ -12,20 +12,12 @@ namespace paradyn {
 namespace {
 
 using testing::Random;
+using testing::pose_error;
+using testing::strokes_at;
 
 constexpr double kPoseTolerance = 1e-12;
 constexpr double kStep = 1e-5;
 constexpr double kFiniteDifferenceTolerance = 1e-7;
-
-double pose_error(const Vec3& a, const Vec3& b) {
-  return std::max({std::abs(a(0) - b(0)), std::abs(wrap_angle(a(1) - b(1))), std::abs(wrap_angle(a(2) - b(2)))});
-}
-
-Vec3 strokes_at(const Model& model, const Vec3& q) {
-  Data data(model);
-  if (positions(model, data, q) != Status::ok) throw std::runtime_error("pose out of reach");
-  return data.stroke;
-}
 
 Vec3 home(const Model& model) { return Vec3(model.home_height(), 0.0, 0.0); }
 

@@ -1,7 +1,10 @@
 // Shared helpers of the C++ tests: random robots and motions, seeded.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "paradyn/paradyn.hpp"
 
@@ -59,6 +62,18 @@ struct Motion {
   Vec3 q(double t) const { return q0 + qd0 * t + 0.5 * qdd0 * t * t; }
   Vec3 qd(double t) const { return qd0 + qdd0 * t; }
 };
+
+// Largest difference of two poses, angles compared modulo 2 pi.
+inline double pose_error(const Vec3& a, const Vec3& b) {
+  return std::max({std::abs(a(0) - b(0)), std::abs(wrap_angle(a(1) - b(1))), std::abs(wrap_angle(a(2) - b(2)))});
+}
+
+// The strokes of pose q.
+inline Vec3 strokes_at(const Model& model, const Vec3& q) {
+  Data data(model);
+  if (positions(model, data, q) != Status::ok) throw std::runtime_error("pose out of reach");
+  return data.stroke;
+}
 
 inline Data evaluated(const Model& model, const Motion& m, double t) {
   Data data(model);

@@ -111,6 +111,13 @@ def save_plots(results, out_dir, *, title=None):
         name: _png(figure, title)
         for name, figure in (("power.png", power), ("force.png", force), ("stroke.png", stroke))
     }
+    return _write_pngs(pngs, out_dir)
+
+
+def _write_pngs(pngs, out_dir):
+    """Write {file name: PNG bytes} into `out_dir`, each file whole or not at
+    all; return the paths. Render every figure before calling this, so that a
+    rendering error leaves no file."""
     written = []
     for name, png in pngs.items():
         path = pathlib.Path(out_dir) / name
@@ -168,11 +175,7 @@ def save_reactions_plot(results, out_dir, *, title=None):
         ax.set_title(heading)
         ax.grid(True, alpha=0.3)
         ax.legend(loc="best", fontsize="x-small", ncol=1 if ax in axes[1] else 3)
-    path = pathlib.Path(out_dir) / "reactions.png"
-    png = _png(figure, title)
-    with atomic_write(path, "wb") as file:
-        file.write(png)
-    return path
+    return _write_pngs({"reactions.png": _png(figure, title)}, out_dir)[0]
 
 
 def _figure(width, height):

@@ -13,13 +13,11 @@ is made::
 
 from __future__ import annotations
 
-import io
 import math
-import pathlib
 
 import numpy as np
 
-from ._atomic import atomic_write
+from .plots import _figure, _png, _write_pngs
 from .workspace import HOOKE_SINGULAR_SINE
 
 OUTSIDE_COLOUR = "0.85"
@@ -28,22 +26,6 @@ OUTSIDE_COLOUR = "0.85"
 _BOUNDARY = {"colors": "black", "linewidths": 1.4}
 _DET_ZERO = {"colors": "#D62728", "linewidths": 1.4, "linestyles": "dashed"}
 _HOOKE = {"colors": "#CC00CC", "linewidths": 1.4, "linestyles": "dotted"}
-
-
-def _figure(width, height):
-    from matplotlib.figure import Figure
-
-    return Figure(figsize=(width, height), dpi=120, layout="constrained")
-
-
-def _png(figure, title):
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-
-    if title:
-        figure.suptitle(title, fontsize="medium")
-    buffer = io.BytesIO()
-    FigureCanvasAgg(figure).print_png(buffer)
-    return buffer.getvalue()
 
 
 def _layout(count):
@@ -231,10 +213,4 @@ def save_workspace_plots(grid, slices, level, out_dir, *, gravity=9.81, title=No
     figures["height_range.png"] = height_range_figure(grid, level)
     pngs = {name: _png(figure, f"{heading}: {title}" if title else heading)
             for name, (figure, heading) in figures.items()}
-    written = []
-    for name, png in pngs.items():
-        path = pathlib.Path(out_dir) / name
-        with atomic_write(path, "wb") as file:
-            file.write(png)
-        written.append(path)
-    return written
+    return _write_pngs(pngs, out_dir)
