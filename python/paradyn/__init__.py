@@ -7,7 +7,7 @@ Jacobian, and the three actuator strokes, forces and powers.
 """
 
 from .config import Config, load_config
-from .errors import ConfigError, MotionError, ParadynError, PoseError
+from .errors import ConfigError, LimitError, MotionError, ParadynError, PoseError
 from .motion import Motion, cosine_motion, motion_from_arrays, read_motion_csv
 from .robot import METHODS, OUTPUTS, REACTIONS, Results, Robot
 from .workspace import assembly_modes, default_limits, forward_kinematics, forward_rates, workspace_map
@@ -20,6 +20,7 @@ __all__ = [
     "REACTIONS",
     "Config",
     "ConfigError",
+    "LimitError",
     "Motion",
     "MotionError",
     "ParadynError",
