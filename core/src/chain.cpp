@@ -53,15 +53,6 @@ void chain_accelerations(Chain& c) {
   }
 }
 
-Vec3 point_velocity(const Chain& c, int body, const Vec3& r) {
-  return c.velocity[body] + c.omega[body].cross(r);
-}
-
-Vec3 point_acceleration(const Chain& c, int body, const Vec3& r) {
-  const Vec3& omega = c.omega[body];
-  return c.acceleration[body] + c.epsilon[body].cross(r) + omega.cross(omega.cross(r));
-}
-
 void chain_wrenches(Chain& c, const Vec3& gravity) {
   Vec3 force = Vec3::Zero();
   Vec3 moment = Vec3::Zero();

@@ -59,9 +59,15 @@ void chain_velocities(Chain& chain);
 // Needs chain_velocities first.
 void chain_accelerations(Chain& chain);
 
-// Velocity and acceleration of a point fixed in body k, at offset r from A_k.
-Vec3 point_velocity(const Chain& chain, int body, const Vec3& r);
-Vec3 point_acceleration(const Chain& chain, int body, const Vec3& r);
+// Velocity and acceleration of a point fixed in body k, at offset r from A_k
+// (inline: they run for every body and joint of every sample).
+inline Vec3 point_velocity(const Chain& c, int body, const Vec3& r) {
+  return c.velocity[body] + c.omega[body].cross(r);
+}
+inline Vec3 point_acceleration(const Chain& c, int body, const Vec3& r) {
+  const Vec3& omega = c.omega[body];
+  return c.acceleration[body] + c.epsilon[body].cross(r) + omega.cross(omega.cross(r));
+}
 
 // F_k0 = m_k (a_Ck - g),  M_k0 = J_k eps_k + omega_k x J_k omega_k + r_Ck x F_k0
 // F_k  = F_k0 + F_{k+1},  M_k = M_k0 + M_{k+1} + r_{k+1,k} x F_{k+1}   eq. (21)
