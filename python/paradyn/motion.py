@@ -225,17 +225,8 @@ def read_motion_csv(path):
         not strictly increasing; fewer than 2 samples (6 without derivative
         columns).
     """
-    label = os.fspath(path)
-    lines = _read_lines(pathlib.Path(path), label)
-    rows = [
-        (number, row) for number, row in _csv_rows(lines, label)
-        if any(cell.strip() for cell in row)
-    ]
-    if not rows:
-        raise MotionError(f"{label}: empty file")
-    header_line, header = rows[0]
+    label, (header_line, header), data = _csv_table(path)
     columns = _columns(header, f"{label}: line {header_line}")
-    data = rows[1:]
 
     values = np.empty((len(data), len(header)))
     for k, (number, row) in enumerate(data):
@@ -291,6 +282,20 @@ def read_motion_csv(path):
                 " (or give the six derivative columns)"
             )
     return Motion(t, q, qd, qdd)
+
+
+def _csv_table(path):
+    """(label, (line number, header cells), [(line number, cells), ...]) of a
+    CSV file, blank lines left out; MotionError for an unreadable or empty file."""
+    label = os.fspath(path)
+    lines = _read_lines(pathlib.Path(path), label)
+    rows = [
+        (number, row) for number, row in _csv_rows(lines, label)
+        if any(cell.strip() for cell in row)
+    ]
+    if not rows:
+        raise MotionError(f"{label}: empty file")
+    return label, rows[0], rows[1:]
 
 
 def _read_lines(path, label):

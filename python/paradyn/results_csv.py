@@ -25,9 +25,6 @@ computed. ``paradyn run`` adds the column ``jacobian_cond`` (the Jacobian's
 condition number), ``limit_violated`` (0 or 1) with ``on_limit = "warn"``.
 """
 
-import os
-import pathlib
-
 import numpy as np
 
 from . import _core
@@ -38,8 +35,7 @@ from .motion import (
     _COORDINATES,
     _VELOCITIES,
     _cell,
-    _csv_rows,
-    _read_lines,
+    _csv_table,
 )
 from .robot import LEGS
 
@@ -130,20 +126,12 @@ def read_results_csv(path):
         cell that is not a finite number.
     """
     # The checks and messages of a malformed CSV file are those of a motion file.
-    label = os.fspath(path)
-    lines = _read_lines(pathlib.Path(path), label)
-    rows = [
-        (number, row) for number, row in _csv_rows(lines, label)
-        if any(cell.strip() for cell in row)
-    ]
-    if not rows:
-        raise MotionError(f"{label}: empty file")
-    header_line, header = rows[0]
+    label, (header_line, header), rows = _csv_table(path)
     names = [cell.strip() for cell in header]
     if "" in names or len(set(names)) != len(names):
         raise MotionError(f"{label}: line {header_line}: empty or duplicated column name")
-    values = np.empty((len(rows) - 1, len(names)))
-    for k, (number, row) in enumerate(rows[1:]):
+    values = np.empty((len(rows), len(names)))
+    for k, (number, row) in enumerate(rows):
         if len(row) != len(names):
             raise MotionError(
                 f"{label}: line {number}: expected {len(names)} values, got {len(row)}"
