@@ -244,12 +244,8 @@ class Robot:
             raise ValueError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
         if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int) or threads < 1):
             raise ValueError(f"threads: expected a positive integer, got {threads!r}")
-        if outputs is not None:
+        if outputs is not None:  # the core refuses unknown names
             outputs = [outputs] if isinstance(outputs, str) else list(outputs)
-            known = {*OUTPUTS, *(REACTIONS if method == "newton_euler" else ())}
-            unknown = [name for name in outputs if name not in known]
-            if unknown:
-                raise ValueError(f"outputs: unknown output {unknown[0]!r} for method {method!r}")
         arrays, failure = _core.evaluate_batch(self._model, q, qd, qdd, method, threads or 0, outputs)
         if failure is not None:
             index, leg, reason = failure
