@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cstdint>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/string.h>
 
+#include "batch.hpp"
 #include "paradyn/paradyn.hpp"
 
 namespace nb = nanobind;
@@ -18,7 +18,10 @@ using namespace paradyn;
 
 namespace {
 
-using Samples = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
+using bindings::parallel_for;
+using bindings::put;
+using bindings::Samples;
+using bindings::thread_count;
 using Array = nb::ndarray<nb::numpy>;
 
 // A new numpy array of n samples of `width` values (width 0: one value per
@@ -36,21 +39,7 @@ struct Buffer {
   }
 };
 
-void put(double* out, const Vec3& v) { std::copy(v.data(), v.data() + 3, out); }
 Eigen::Map<const Vec3> row(const Samples& a, size_t s) { return Eigen::Map<const Vec3>(a.data() + 3 * s); }
-
-// Runs work(begin, end) over [0, n) split over `threads` threads (0: all
-// cores), the calling thread taking the last share, with the GIL released.
-template <typename Work>
-void parallel_for(size_t n, unsigned threads, const Work& work) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<size_t>(threads, std::max<size_t>(n / 256, 1)));
-  nb::gil_scoped_release release;
-  std::vector<std::thread> workers;
-  for (unsigned w = 0; w + 1 < threads; ++w) workers.emplace_back(work, n * w / threads, n * (w + 1) / threads);
-  work(n * (threads - 1) / threads, n);
-  for (std::thread& worker : workers) worker.join();
-}
 
 void require_samples(const char* name, const Samples& a, size_t n) {
   if (a.shape(0) != n) {
@@ -72,7 +61,7 @@ nb::dict forward_kinematics_batch(const Model& model, Samples strokes, Samples q
   Buffer<double> q(n, 3), residual(n, 0);
   Buffer<std::int32_t> iterations(n, 0);
   Buffer<std::uint8_t> status(n, 0);
-  const auto work = [&](size_t begin, size_t end) {
+  const auto work = [&](unsigned, size_t begin, size_t end) {
     Data data(model);
     for (size_t s = begin; s < end; ++s) {
       const Vec3 start = continuation ? (s == 0 ? Vec3(row(q0, 0)) : Vec3(data.q)) : Vec3(row(q0, s));
@@ -83,12 +72,8 @@ nb::dict forward_kinematics_batch(const Model& model, Samples strokes, Samples q
       status.data[s] = static_cast<std::uint8_t>(report.status);
     }
   };
-  if (continuation) {
-    nb::gil_scoped_release release;
-    work(0, n);
-  } else {
-    parallel_for(n, threads, work);
-  }
+  // A trajectory in order runs on one thread: each sample starts from the last.
+  parallel_for(n, continuation ? 1 : thread_count(n, threads), work);
   nb::dict out;
   out["q"] = q.array;
   out["residual"] = residual.array;
@@ -135,7 +120,7 @@ nb::dict forward_rates_batch(const Model& model, Samples q, Samples stroke_rate,
   require_samples("stroke_accel", stroke_accel, n);
   Buffer<double> qd(n, 3), qdd(n, 3);
   Buffer<std::uint8_t> status(n, 0);
-  parallel_for(n, threads, [&](size_t begin, size_t end) {
+  parallel_for(n, thread_count(n, threads), [&](unsigned, size_t begin, size_t end) {
     Data data(model);
     for (size_t s = begin; s < end; ++s) {
       Status st = positions(model, data, row(q, s));
@@ -164,7 +149,7 @@ nb::dict measure_poses_batch(const Model& model, Samples q, double stroke_min, d
   Buffer<bool> within(n, 0);
   Buffer<double> stroke(n, 3), hooke(n, 3), ball(n, 3), tilt(n, 0), sine(n, 3), det(n, 0), cond(n, 0);
   Buffer<double> static_force(n, 3), gain(n, 3), payload(n, 0);
-  parallel_for(n, threads, [&](size_t begin, size_t end) {
+  parallel_for(n, thread_count(n, threads), [&](unsigned, size_t begin, size_t end) {
     Data data(model);
     PoseMeasures m;
     for (size_t s = begin; s < end; ++s) {

@@ -7,7 +7,6 @@
 #include <cstring>
 #include <limits>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <nanobind/eigen/dense.h>
@@ -17,6 +16,7 @@
 #include <nanobind/stl/tuple.h>
 #include <nanobind/stl/vector.h>
 
+#include "batch.hpp"
 #include "paradyn/paradyn.hpp"
 
 namespace nb = nanobind;
@@ -25,7 +25,9 @@ using namespace paradyn;
 
 namespace {
 
-using Samples = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
+using bindings::parallel_for;
+using bindings::put;
+using bindings::Samples;
 using Vector = nb::ndarray<const double, nb::shape<3>, nb::device::cpu>;
 
 // One evaluated sample, as the output table reads it.
@@ -52,7 +54,6 @@ struct Output {
   }
 };
 
-void put(double* out, const Vec3& v) { std::memcpy(out, v.data(), 3 * sizeof(double)); }
 void put(double* out, const Mat3& m) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) out[3 * r + c] = m(r, c);
@@ -269,27 +270,12 @@ nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd,
     columns.push_back({&o, buffer});
   }
 
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<size_t>(threads, std::max<size_t>(n / 256, 1)));
-  std::vector<Failure> failures(threads);
-  std::vector<std::vector<Column>> shares(threads, columns);
-  {
-    nb::gil_scoped_release release;
-    std::vector<std::thread> workers;
-    for (unsigned w = 0; w < threads; ++w) {
-      const size_t begin = n * w / threads;
-      const size_t end = n * (w + 1) / threads;
-      const auto work = [&, w, begin, end] {
-        failures[w] = evaluate_range(model, q.data(), qd.data(), qdd.data(), begin, end, newton, shares[w]);
-      };
-      if (w + 1 == threads) {
-        work();  // the calling thread takes the last share
-      } else {
-        workers.emplace_back(work);
-      }
-    }
-    for (std::thread& worker : workers) worker.join();
-  }
+  const unsigned count = bindings::thread_count(n, threads);
+  std::vector<Failure> failures(count);
+  std::vector<std::vector<Column>> shares(count, columns);
+  parallel_for(n, count, [&](unsigned w, size_t begin, size_t end) {
+    failures[w] = evaluate_range(model, q.data(), qd.data(), qdd.data(), begin, end, newton, shares[w]);
+  });
   // Shares are in sample order: the first failing share holds the first failure.
   for (const Failure& f : failures) {
     if (f.status != Status::ok) {
