@@ -19,34 +19,60 @@ if(NOT Eigen3_FOUND)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE PATHS "${CMEEL_PREFIX}" NO_DEFAULT_PATH)
 endif()
 
-add_library(paradyn
-  src/model.cpp
-  src/data.cpp
-  src/chain.cpp
-  src/positions.cpp
-  src/velocities.cpp
-  src/accelerations.cpp
-  src/virtual_velocities.cpp
-  src/inverse_dynamics.cpp
-  src/evaluate.cpp
-  src/energy.cpp
-  src/newton_euler.cpp
-  src/diagnostics.cpp
-  src/forward_kinematics.cpp
-  src/forward_rates.cpp
-  src/assembly_modes.cpp
-  src/workspace.cpp
-  src/payload.cpp
-)
+# Scalar code for 3-vectors and 3x3 matrices, which fill no SIMD register:
+# packing them in pairs (Eigen's vectorisation of unaligned fixed-size
+# objects, the compiler's vectorisers) costs more in shuffles and
+# store-forwarding stalls than it saves; scalar code takes 12-17 % less time
+# per sample (docs/performance.md). Alignment, hence the ABI, is unchanged.
+function(paradyn_scalar_code target)
+  target_compile_definitions(${target} PRIVATE EIGEN_UNALIGNED_VECTORIZE=0)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -fno-tree-vectorize -fno-tree-slp-vectorize)
+  endif()
+endfunction()
+
+function(paradyn_add_core_library target)
+  add_library(${target}
+    src/model.cpp
+    src/data.cpp
+    src/chain.cpp
+    src/positions.cpp
+    src/velocities.cpp
+    src/accelerations.cpp
+    src/virtual_velocities.cpp
+    src/inverse_dynamics.cpp
+    src/evaluate.cpp
+    src/energy.cpp
+    src/newton_euler.cpp
+    src/diagnostics.cpp
+    src/forward_kinematics.cpp
+    src/forward_rates.cpp
+    src/assembly_modes.cpp
+    src/workspace.cpp
+    src/payload.cpp
+  )
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(${target} PUBLIC Eigen3::Eigen)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  endif()
+  paradyn_scalar_code(${target})
+endfunction()
+
+paradyn_add_core_library(paradyn)
 add_library(paradyn::paradyn ALIAS paradyn)
-target_include_directories(paradyn PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(paradyn PUBLIC Eigen3::Eigen)
-target_compile_features(paradyn PUBLIC cxx_std_17)
-set_target_properties(paradyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(paradyn PRIVATE -Wall -Wextra -Wpedantic)
+
+# The same library for x86-64-v3 (AVX2, FMA), for a build that chooses
+# between the two at run time, as the Python extension does.
+option(PARADYN_BUILD_X86_64_V3 "Also build the core for x86-64-v3, as paradyn::paradyn_x86_64_v3" OFF)
+if(PARADYN_BUILD_X86_64_V3)
+  paradyn_add_core_library(paradyn_x86_64_v3)
+  target_compile_options(paradyn_x86_64_v3 PRIVATE -march=x86-64-v3)
+  add_library(paradyn::paradyn_x86_64_v3 ALIAS paradyn_x86_64_v3)
 endif()
 
 # cmake --install: the headers, the library and the CMake package
@@ -80,6 +106,7 @@ if(PARADYN_BUILD_TESTS)
     tests/test_dynamics.cpp
     tests/test_newton_euler.cpp
     tests/test_diagnostics.cpp
+    tests/test_fast_atan2.cpp
     tests/test_forward_kinematics.cpp
     tests/test_assembly_modes.cpp
     tests/test_workspace.cpp

@@ -53,6 +53,21 @@ void chain_accelerations(Chain& c) {
   }
 }
 
+void chain_add_accelerations(Chain& c, const Vec3& accel) {
+  Vec3 epsilon = Vec3::Zero();
+  Vec3 acceleration = Vec3::Zero();
+  Vec3 previous = c.origin[0];
+  for (int k = 0; k < Chain::kBodies; ++k) {
+    const Vec3 r = c.origin[k] - previous;
+    if (!is_zero(r)) acceleration += epsilon.cross(r);
+    (c.joint_type[k] == JointType::revolute ? epsilon : acceleration) += accel(k) * c.axis[k];
+    c.epsilon[k] += epsilon;
+    c.acceleration[k] += acceleration;
+    previous = c.origin[k];
+  }
+  c.accel += accel;
+}
+
 void chain_wrenches(Chain& c, const Vec3& gravity) {
   Vec3 force = Vec3::Zero();
   Vec3 moment = Vec3::Zero();

@@ -4,10 +4,12 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "fast_atan2.hpp"
+
 namespace paradyn {
 namespace {
 
-double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+double angle_between(const Vec3& a, const Vec3& b) { return detail::fast_atan2(a.cross(b).norm(), a.dot(b)); }
 
 double largest_eigenvalue(const Mat3& symmetric) {
   Eigen::SelfAdjointEigenSolver<Mat3> solver;

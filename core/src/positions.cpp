@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "fast_atan2.hpp"
 #include "paradyn/algorithms.hpp"
 
 namespace paradyn {
@@ -61,20 +62,27 @@ void place_leg_D(const Model& model, Data& data) {
   d.inertia[2].noalias() = R * model.platform_inertia() * R.transpose();
 }
 
+// eq. (9)-(10): the loop O A1 A2 A3 A4 of active leg i closes on the
+// platform's ball joint, which gives the leg's axis n and its stroke.
+Status close_leg_loop(const Model& model, Data& data, int i) {
+  const Parameters& p = model.parameters();
+  data.platform_arm[i] = data.platform_rotation * (model.platform_radius() * model.radial(i));
+  data.ball_joint[i] = Vec3(0.0, 0.0, data.q(0)) + data.platform_arm[i];
+  const Vec3 d = data.ball_joint[i] - model.base_joint(i);
+  const double length = d.norm();
+  if (!(length > kDegenerateLength * model.base_radius())) return Status::degenerate_leg;
+  data.leg_axis[i] = d / length;
+  data.stroke(i) = length - p.cylinder_offset - p.piston_length;  // lambda32
+  return Status::ok;
+}
+
+// The Hooke joint's angles and the leg's bodies, from its axis n.
 Status place_active_leg(const Model& model, Data& data, int i) {
   const Parameters& p = model.parameters();
   const Vec3& e = model.radial(i);
   const Vec3& t = model.tangential(i);
   const Vec3& A1 = model.base_joint(i);
-
-  // eq. (9)-(10): the loop O A1 A2 A3 A4 closes on the platform's ball joint.
-  data.platform_arm[i] = data.platform_rotation * (model.platform_radius() * e);
-  data.ball_joint[i] = Vec3(0.0, 0.0, data.q(0)) + data.platform_arm[i];
-  const Vec3 d = data.ball_joint[i] - A1;
-  const double length = d.norm();
-  if (!(length > kDegenerateLength * model.base_radius())) return Status::degenerate_leg;
-  const Vec3 n = d / length;
-  data.leg_axis[i] = n;
+  const Vec3& n = data.leg_axis[i];
 
   // n = (-cos psi, -sin psi sin phi10, sin psi cos phi10) in (e, t, z0),
   // psi = beta_i + phi21, on the branch sin psi > 0 that holds the home pose.
@@ -82,17 +90,17 @@ Status place_active_leg(const Model& model, Data& data, int i) {
   const double n_t = n.dot(t);
   const double sin_psi = std::sqrt(n_t * n_t + n(2) * n(2));  // |n| = 1: no overflow
   if (!(sin_psi > kSingularHooke)) return Status::singular_hooke_joint;
-  const double phi10 = std::atan2(-n_t, n(2));
-  const double phi21 = std::atan2(sin_psi, -n_e) - model.home_elevation(i);
+  const double phi10 = detail::fast_atan2(-n_t, n(2));
+  const double phi21 = detail::fast_atan2(sin_psi, -n_e) - model.home_elevation(i);
   data.phi10(i) = phi10;
   data.phi21(i) = phi21;
-  data.stroke(i) = length - p.cylinder_offset - p.piston_length;  // lambda32
 
   // The rotations from the axis's components rather than from the angles:
   // cos phi10 = n_z / sin psi, sin phi10 = -n_t / sin psi; phi21 = psi - beta_i
   // with (cos psi, sin psi) = (-n_e, sin psi) and the home axis
   // n0 = (-cos beta_i, 0, sin beta_i) in (e, t, z0).
-  rotation(e, n(2) / sin_psi, -n_t / sin_psi, data.cross_rotation[i]);
+  const double cos_phi10 = n(2) / sin_psi, sin_phi10 = -n_t / sin_psi;
+  rotation(e, cos_phi10, sin_phi10, data.cross_rotation[i]);
   const double cos_beta = -model.home_axis(i).dot(e);
   const double sin_beta = model.home_axis(i)(2);
   Mat3 phi21_rotation;
@@ -103,7 +111,7 @@ Status place_active_leg(const Model& model, Data& data, int i) {
   c.origin[0] = c.origin[1] = A1;
   c.origin[2] = A1 + (p.cylinder_offset + data.stroke(i)) * n;  // A3
   c.axis[0] = e;
-  c.axis[1].noalias() = data.cross_rotation[i] * t;  // the cross's second axis
+  c.axis[1] = cos_phi10 * t + sin_phi10 * Vec3::UnitZ();  // the cross's second axis Rot(e, phi10) t; e x t = z0
   c.axis[2] = n;
   c.mass = {0.0, model.cylinder().mass, model.piston().mass};
   c.com[0].setZero();
@@ -126,11 +134,18 @@ Status positions(const Model& model, Data& data, const Vec3& q) {
   data.lambda_D = q(0) - model.home_height();
   platform_rotation(q(1), q(2), data.platform_rotation);
   place_leg_D(model, data);
+  // Each step for all three legs before the next: the legs are independent,
+  // so their square roots and divisions overlap. The first leg that fails,
+  // in order, is reported.
+  std::array<Status, kActiveLegs> status;
+  for (int i = 0; i < kActiveLegs; ++i) status[i] = close_leg_loop(model, data, i);
   for (int i = 0; i < kActiveLegs; ++i) {
-    const Status status = place_active_leg(model, data, i);
-    if (status != Status::ok) {
+    if (status[i] == Status::ok) status[i] = place_active_leg(model, data, i);
+  }
+  for (int i = 0; i < kActiveLegs; ++i) {
+    if (status[i] != Status::ok) {
       data.failed_leg = i;
-      return status;
+      return status[i];
     }
   }
   return Status::ok;

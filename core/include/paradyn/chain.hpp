@@ -59,6 +59,12 @@ void chain_velocities(Chain& chain);
 // Needs chain_velocities first.
 void chain_accelerations(Chain& chain);
 
+// Adds relative accelerations `accel` to the chain's, and their part of eq.
+// (18), which is linear in them: the same recursion without the velocity
+// products. After chain_accelerations at zero relative acceleration, this
+// completes eq. (18) without a second full pass.
+void chain_add_accelerations(Chain& chain, const Vec3& accel);
+
 // Velocity and acceleration of a point fixed in body k, at offset r from A_k
 // (inline: they run for every body and joint of every sample).
 inline Vec3 point_velocity(const Chain& c, int body, const Vec3& r) {

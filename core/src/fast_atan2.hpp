@@ -1,0 +1,55 @@
+// atan2 for the per-sample path: about four times faster than the C
+// library's, which spends most of the positions stage otherwise, and within
+// two units in the last place of it (core/tests/test_fast_atan2.cpp). Finite
+// arguments only.
+#pragma once
+
+#include <cmath>
+
+namespace paradyn::detail {
+
+// (atan(t) - t) / t^3 for t^2 in [0, tan^2(pi/8)], a polynomial in t^2 of
+// degree 10 by Chebyshev interpolation (error 3e-17); highest power first.
+// Made by core/tools/atan2_coefficients.py.
+inline constexpr double kAtanCoefficients[] = {
+    -0.01917688711906226, 0.03923165829558719, -0.0508544973794026,  0.0585814891280221,
+    -0.06664511447381948, 0.07692183190826087, -0.09090904578123903, 0.11111111015256361,
+    -0.14285714284666542, 0.1999999999999552,  -0.3333333333333333,
+};
+
+// m pi / 4 for m = 0..4 as the sum of two doubles, high then low part.
+inline constexpr double kQuarterPiHigh[] = {0.0, 0.7853981633974483, 1.5707963267948966, 2.356194490192345,
+                                            3.141592653589793};
+inline constexpr double kQuarterPiLow[] = {0.0, 3.061616997868383e-17, 6.123233995736766e-17,
+                                           9.184850993605148e-17, 1.2246467991473532e-16};
+
+inline constexpr double kTanPiOver8 = 0.41421356237309503;
+
+inline double fast_atan2(double y, double x) {
+  // atan(small / large) in [0, pi/4], folded to |t| <= tan(pi/8):
+  // atan(s) = pi/4 + atan((s - 1) / (s + 1)) above it.
+  const double ax = std::abs(x), ay = std::abs(y);
+  const bool swap = ay > ax;
+  const double small = swap ? ax : ay, large = swap ? ay : ax;
+  const bool fold = small > kTanPiOver8 * large;
+  const double numerator = fold ? small - large : small;
+  const double denominator = fold ? small + large : (large > 0.0 ? large : 1.0);  // atan2(0, 0) = 0
+  const double t = numerator / denominator;
+  const double z = t * t;
+  double p = kAtanCoefficients[0];
+  for (int k = 1; k < 11; ++k) p = p * z + kAtanCoefficients[k];
+  const double r = t + t * z * p;
+
+  // The angle is m pi/4 + sign r: swapping gives pi/2 - angle, a negative x
+  // pi - angle, a negative y -angle (the select-only form keeps it free of
+  // branches).
+  const bool negative_x = std::signbit(x);
+  int m = fold ? 1 : 0;
+  if (swap) m = 2 - m;
+  if (negative_x) m = 4 - m;
+  const double sign = swap != negative_x ? -1.0 : 1.0;
+  const double angle = kQuarterPiHigh[m] + (kQuarterPiLow[m] + sign * r);
+  return std::signbit(y) ? -angle : angle;
+}
+
+}  // namespace paradyn::detail
