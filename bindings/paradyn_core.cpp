@@ -389,13 +389,36 @@ class OneSample {
   std::vector<nb::object> cache_;
 };
 
+// Whether this CPU, and its operating system, run the x86-64-v3 build.
+bool cpu_has_x86_64_v3() {
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("x86-64-v3");
+#elif defined(__x86_64__) && defined(__GNUC__)
+  // The level's features that this compiler can ask for; every CPU with
+  // them has the level's others (F16C, LZCNT, MOVBE) too.
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
+         __builtin_cpu_supports("bmi2");
+#else
+  return false;
+#endif
+}
+
+#define PARADYN_STRINGIFY(name) #name
+#define PARADYN_NAME(name) PARADYN_STRINGIFY(name)
+
 }  // namespace
 
 void bind_csv_format(nb::module_& m);
 void bind_forward_kinematics(nb::module_& m);
 
-NB_MODULE(_core, m) {
+// The same module is built for any CPU (_core_baseline) and, on x86-64, for
+// x86-64-v3 (_core_x86_64_v3); paradyn/_core.py imports one of them.
+NB_MODULE(PARADYN_EXTENSION, m) {
   m.doc() = "paradyn's C++ core: the inverse model of the 3-DOF parallel robot with prismatic actuators.";
+  m.attr("build") = PARADYN_NAME(PARADYN_EXTENSION);
+  m.def("cpu_has_x86_64_v3", &cpu_has_x86_64_v3, "Whether this CPU runs the x86-64-v3 build (AVX2, FMA).");
 
   nb::class_<Parameters>(m, "Parameters", "Dimensions (m), masses (kg) and inertias (kg m^2); None takes the default.")
       .def(nb::init<>())

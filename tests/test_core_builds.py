@@ -1,0 +1,61 @@
+"""The two builds of the C++ core: for any x86-64 CPU, and for x86-64-v3."""
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+from paradyn import _core, _core_baseline
+
+# Run in a child process with PARADYN_CORE=baseline: the same random batches.
+BATCHES = """
+import json, sys
+import numpy as np
+sys.path.insert(0, {tests!r})
+import paradyn
+from conftest import random_motion, random_parameters
+rng = np.random.default_rng(11)
+out = {{"build": paradyn._core.build}}
+for k in range(3):
+    robot = paradyn.Robot(**random_parameters(rng))
+    q, qd, qdd = random_motion(rng, robot.home_height, 500)
+    for method in ("virtual_powers", "newton_euler"):
+        res = robot.evaluate(q, qd, qdd, method=method)
+        out[f"{{k}}-{{method}}"] = {{name: np.asarray(a).tolist() for name, a in res.items()}}
+print(json.dumps(out))
+"""
+
+
+def batches(env):
+    code = BATCHES.format(tests=os.path.dirname(__file__))
+    done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    return json.loads(done.stdout)
+
+
+def test_the_core_in_use_is_the_fastest_build_this_cpu_runs():
+    try:
+        from paradyn import _core_x86_64_v3  # noqa: F401
+        built = True
+    except ImportError:
+        built = False
+    fastest = "_core_x86_64_v3" if built and _core_baseline.cpu_has_x86_64_v3() else "_core_baseline"
+    assert _core.build == fastest
+
+
+def test_both_builds_give_the_same_results_to_round_off():
+    env = dict(os.environ)
+    env.pop("PARADYN_CORE", None)
+    chosen = batches(env)
+    baseline = batches(dict(env, PARADYN_CORE="baseline"))
+    assert baseline.pop("build") == "_core_baseline"
+    assert chosen.pop("build") == _core.build
+    for key, arrays in baseline.items():
+        for name, values in arrays.items():
+            ours, theirs = np.array(chosen[key][name]), np.array(values)
+            # FMA contraction in x86-64-v3 rounds differently; the Jacobian's
+            # condition number amplifies it.
+            scale = max(1.0, np.abs(theirs).max())
+            assert np.abs(ours - theirs).max() <= 1e-10 * scale, (key, name)
+
