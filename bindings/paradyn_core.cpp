@@ -262,8 +262,8 @@ nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd,
   for (const Output& o : outputs()) {
     if (!wanted(o)) continue;
     const size_t count = n * o.size();
-    double* buffer = new double[count > 0 ? count : 1];
-    nb::capsule owner(buffer, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+    double* buffer = bindings::output_buffer(count);
+    nb::capsule owner(buffer, [](void* p) noexcept { std::free(p); });
     std::vector<size_t> shape{n};
     shape.insert(shape.end(), o.shape.begin(), o.shape.end());
     result[o.name] = nb::ndarray<nb::numpy, double>(buffer, shape.size(), shape.data(), owner);

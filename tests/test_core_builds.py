@@ -1,4 +1,5 @@
-"""The two builds of the C++ core: for any x86-64 CPU, and for x86-64-v3."""
+"""The two builds of the C++ core (any x86-64 CPU, and x86-64-v3) and the
+large output buffers."""
 
 import json
 import os
@@ -8,6 +9,7 @@ import sys
 import numpy as np
 
 from paradyn import _core, _core_baseline
+from conftest import random_motion
 
 # Run in a child process with PARADYN_CORE=baseline: the same random batches.
 BATCHES = """
@@ -59,3 +61,15 @@ def test_both_builds_give_the_same_results_to_round_off():
             scale = max(1.0, np.abs(theirs).max())
             assert np.abs(ours - theirs).max() <= 1e-10 * scale, (key, name)
 
+
+def test_a_large_batch_in_huge_page_buffers_equals_small_batches(rng, paper_robot):
+    # 200 000 samples of (leg,) arrays are 4.8 MB each: above the 4 MiB from
+    # which the buffers are aligned to 2 MiB for huge pages.
+    q, qd, qdd = random_motion(rng, paper_robot.home_height, 200_000)
+    outputs = ("stroke", "force", "jacobian")
+    whole = paper_robot.evaluate(q, qd, qdd, outputs=outputs)
+    for start in (0, 123_457, 199_000):
+        part = paper_robot.evaluate(q[start:start + 1000], qd[start:start + 1000], qdd[start:start + 1000],
+                                    outputs=outputs)
+        for name in outputs:
+            np.testing.assert_array_equal(whole[name][start:start + 1000], part[name])
