@@ -1,13 +1,15 @@
 // What every batch binding shares: the samples' array type, writing a vector
-// into an output row, and splitting the samples over threads.
+// into an output row, output buffers, and splitting the samples over threads.
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <new>
 #include <sys/mman.h>
 #include <cstring>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include <nanobind/nanobind.h>
@@ -24,22 +26,22 @@ using Samples = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::de
 
 inline void put(double* out, const Vec3& v) { std::memcpy(out, v.data(), 3 * sizeof(double)); }
 
-// An output array of `count` doubles, freed with std::free. A large one is
-// aligned to 2 MiB and its whole 2 MiB pages are asked to be huge pages: a
+// An output array of `count` doubles, freed with std::free. One of 2 MiB or
+// more is aligned to 2 MiB and its whole 2 MiB pages are asked to be huge pages: a
 // page fault per 2 MiB instead of per 4 kB takes 15-20 % off a batch of
 // every output (docs/performance.md). A hint: without it, small pages.
 inline double* output_buffer(size_t count) {
   constexpr size_t kHugePage = size_t{2} << 20;
   const size_t bytes = std::max<size_t>(count, 1) * sizeof(double);
   void* p = nullptr;
-  if (bytes < 2 * kHugePage) {
+  if (bytes < kHugePage) {
     p = std::malloc(bytes);
   } else if (posix_memalign(&p, kHugePage, bytes) != 0) {
     p = nullptr;
   }
   if (!p) throw std::bad_alloc();
 #ifdef MADV_HUGEPAGE
-  if (bytes >= 2 * kHugePage) madvise(p, bytes / kHugePage * kHugePage, MADV_HUGEPAGE);
+  if (bytes >= kHugePage) madvise(p, bytes / kHugePage * kHugePage, MADV_HUGEPAGE);
 #endif
   return static_cast<double*>(p);
 }
@@ -51,15 +53,38 @@ inline unsigned thread_count(size_t n, unsigned threads) {
   return static_cast<unsigned>(std::min<size_t>(threads, std::max<size_t>(n / 256, 1)));
 }
 
-// Runs work(share, begin, end) over [0, n) in `shares` consecutive shares,
-// one thread each, the calling thread taking the last, with the GIL released.
-// Shares are in sample order, so share 0 holds the first samples.
+// Runs work(thread, begin, end) over [0, n) on `threads` threads, the
+// calling thread one of them, with the GIL released. One thread takes the
+// whole range in one call. Several take chunks in sample order from a shared
+// counter, so that a thread on a busier core takes fewer: each thread's
+// chunks come in increasing order, and every chunk before a given one has
+// been taken. A work that returns false (a failed sample) stops the handing
+// out of further chunks.
 template <typename Work>
-void parallel_for(size_t n, unsigned shares, const Work& work) {
+void parallel_for(size_t n, unsigned threads, const Work& work) {
   nb::gil_scoped_release release;
+  if (threads <= 1) {
+    work(0u, size_t{0}, n);
+    return;
+  }
+  const size_t chunk = std::clamp<size_t>(n / (8 * threads), 256, 4096);
+  std::atomic<size_t> next{0};
+  std::atomic<bool> stop{false};
+  const auto run = [&](unsigned thread) {
+    while (!stop.load(std::memory_order_relaxed)) {
+      const size_t begin = next.fetch_add(chunk, std::memory_order_relaxed);
+      if (begin >= n) return;
+      const size_t end = std::min(n, begin + chunk);
+      if constexpr (std::is_void_v<decltype(work(thread, begin, end))>) {
+        work(thread, begin, end);
+      } else if (!work(thread, begin, end)) {
+        stop.store(true, std::memory_order_relaxed);
+      }
+    }
+  };
   std::vector<std::thread> workers;
-  for (unsigned w = 0; w + 1 < shares; ++w) workers.emplace_back(work, w, n * w / shares, n * (w + 1) / shares);
-  work(shares - 1, n * (shares - 1) / shares, n);
+  for (unsigned t = 1; t < threads; ++t) workers.emplace_back(run, t);
+  run(0);
   for (std::thread& worker : workers) worker.join();
 }
 

@@ -271,16 +271,20 @@ nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd,
   }
 
   const unsigned count = bindings::thread_count(n, threads);
-  std::vector<Failure> failures(count);
+  std::vector<Failure> failures(count);  // each thread's first
   std::vector<std::vector<Column>> shares(count, columns);
-  parallel_for(n, count, [&](unsigned w, size_t begin, size_t end) {
-    failures[w] = evaluate_range(model, q.data(), qd.data(), qdd.data(), begin, end, newton, shares[w]);
+  parallel_for(n, count, [&](unsigned thread, size_t begin, size_t end) {
+    const Failure found = evaluate_range(model, q.data(), qd.data(), qdd.data(), begin, end, newton, shares[thread]);
+    if (found.status == Status::ok) return true;
+    if (found.index < failures[thread].index) failures[thread] = found;
+    return false;
   });
-  // Shares are in sample order: the first failing share holds the first failure.
-  for (const Failure& f : failures) {
-    if (f.status != Status::ok) {
-      return nb::make_tuple(result, nb::make_tuple(f.index, leg_name(f.leg), std::string(describe(f.status))));
-    }
+  // Every chunk before a failing one was evaluated: the first failure is the
+  // earliest of the threads' first ones.
+  const Failure& f = *std::min_element(failures.begin(), failures.end(),
+                                        [](const Failure& a, const Failure& b) { return a.index < b.index; });
+  if (f.status != Status::ok) {
+    return nb::make_tuple(result, nb::make_tuple(f.index, leg_name(f.leg), std::string(describe(f.status))));
   }
   for (size_t c = 0; c < columns.size(); ++c) {
     size_t first = SIZE_MAX;

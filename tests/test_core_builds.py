@@ -63,7 +63,7 @@ def test_both_builds_give_the_same_results_to_round_off():
 
 
 def test_a_large_batch_in_huge_page_buffers_equals_small_batches(rng, paper_robot):
-    # 200 000 samples of (leg,) arrays are 4.8 MB each: above the 4 MiB from
+    # 200 000 samples of (leg,) arrays are 4.8 MB each: above the 2 MiB from
     # which the buffers are aligned to 2 MiB for huge pages.
     q, qd, qdd = random_motion(rng, paper_robot.home_height, 200_000)
     outputs = ("stroke", "force", "jacobian")

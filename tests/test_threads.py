@@ -27,3 +27,14 @@ def test_the_first_failing_sample_is_named_whatever_the_threads(rng, paper_robot
     q[1200, 2] = np.inf  # in the first or second
     with pytest.raises(paradyn.PoseError, match=r"^t = 1200 s \(sample 1200\): NaN or infinity"):
         paper_robot.evaluate(q, qd, qdd, threads=threads)
+
+
+@pytest.mark.parametrize("threads", [2, 3])
+def test_the_first_failure_is_found_among_many_chunks(rng, paper_robot, threads):
+    # 50 000 samples go out in chunks of a few thousand, taken by whichever
+    # thread is free: the earliest failure is still the one named.
+    q, qd, qdd = random_motion(rng, paper_robot.home_height, 50_000)
+    for sample in (49_999, 40_000, 30_124, 30_123):
+        q[sample, 0] = np.nan
+    with pytest.raises(paradyn.PoseError, match=r"\(sample 30123\): NaN or infinity"):
+        paper_robot.evaluate(q, qd, qdd, threads=threads)
