@@ -1,7 +1,6 @@
 """paradyn run's checks at every sample: reactions.csv, joint limits (error and
 warn), the singularity threshold, chunked runs, determinism and interrupts."""
 
-import resource
 import subprocess
 import sys
 
@@ -144,12 +143,14 @@ def test_large_run_in_bounded_memory(tmp_path):
     # 300 000 samples would hold about 1 GB of arrays at once; in chunks the
     # whole command stays far below that.
     config = write_config(tmp_path, "[trajectory]\nsamples = 300000\n")
-    script = ("import resource, sys; from paradyn.cli import main; code = main(sys.argv[1:]); "
-              "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss); sys.exit(code)")
+    # VmHWM, the child's own peak: ru_maxrss would count this process's
+    # memory at the spawn.
+    script = ("import sys; from paradyn.cli import main; code = main(sys.argv[1:]); "
+              "print(next(l.split()[1] for l in open('/proc/self/status') if l.startswith('VmHWM:'))); "
+              "sys.exit(code)")
     done = subprocess.run([sys.executable, "-c", script, "run", str(config), "--out", str(tmp_path / "out")],
                           capture_output=True, text=True, check=True)
     peak_mb = int(done.stdout.split()[-1]) / 1024
     assert peak_mb < 450, peak_mb
     with open(tmp_path / "out" / "results.csv", "rb") as file:
         assert sum(1 for _ in file) == 300001
-    assert resource  # imported for the child's measurement only
