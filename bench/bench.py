@@ -5,10 +5,12 @@ its JSON here. Prints a table, then one JSON object as the last line.
 
 What is timed (see docs/performance.md):
 
-* ``py_batch_lean_ns_1e5``: the same with ``outputs=LEAN_OUTPUTS`` (strokes,
-  rates, accelerations, forces, powers), what a design study reads;
-* ``py_batch_ns_<N>``: ``paradyn.Robot().evaluate(q, qd, qdd)`` on N random
-  samples inside the workspace, all cores; median over repeats / N.
+* ``py_batch_ns_<N>``: ``paradyn.Robot().evaluate(q, qd, qdd,
+  outputs=ACTUATOR_OUTPUTS)`` (strokes, rates, accelerations, forces, powers:
+  what a design study reads, and the forces the Pinocchio path computes) on N
+  random samples inside the workspace, all cores; median over repeats / N;
+* ``py_batch_all_ns_<N>``: the same with every output (the default, ~45
+  arrays and 2.1 kB per sample);
 * ``py_single_us``: ``Robot.evaluate_one(q, qd, qdd)`` on float64 arrays of
   shape (3,), median of many calls.
 * ``pinocchio_ns``: per sample, the inverse dynamics of the same mechanism
@@ -17,9 +19,12 @@ What is timed (see docs/performance.md):
   Jacobians of the point constraints, and the 12 x 12 solve (LAPACK's dgesv)
   for the actuator and ball-joint forces. The tree's coordinates, rates and accelerations are
   paradyn's own inverse kinematics, untimed: only Pinocchio's dynamics is.
-* ``batch_1e6_peak_mb``: peak resident memory of a fresh process during one
-  batch of 1e6 samples, less its resident memory just before the call.
-* ``threads_speedup_2``: batch time at N = 1e6 with threads=1 over threads=2.
+* ``batch_1e6_peak_mb``, ``batch_1e6_all_peak_mb``: peak resident memory of
+  a fresh process during one batch of 1e6 samples, less its resident memory
+  just before the call, for the actuator outputs and for every output.
+* ``threads_speedup_2``: batch time at N = 1e6 with threads=1 over threads=2,
+  actuator outputs.
+* ``core_build``: the build of the core that ran (``paradyn._core.build``).
 """
 
 import argparse
@@ -27,7 +32,6 @@ import json
 import os
 import pathlib
 import platform
-import resource
 import statistics
 import subprocess
 import sys
@@ -51,7 +55,7 @@ def random_motion(robot, n, seed=20261212):
 
 # What a design study or a sizing run reads: the actuators' strokes, rates,
 # accelerations, forces and powers.
-LEAN_OUTPUTS = ("stroke", "stroke_rate", "stroke_accel", "force", "power")
+ACTUATOR_OUTPUTS = ("stroke", "stroke_rate", "stroke_accel", "force", "power")
 
 
 def batch_ns(robot, n, repeats, threads=None, outputs=None):
@@ -130,23 +134,33 @@ def pinocchio_ns(robot, n):
     return 1e9 * float(np.median(times[n // 10:]))
 
 
-def peak_memory(n):
+def peak_memory(n, outputs):
     """(peak MB above the resident memory before the call, MB of the results) of
-    one batch of n samples in a fresh process."""
+    one batch of n samples into `outputs` (None: all) in a fresh process.
+
+    The peak is the kernel's high-water mark of resident memory (VmHWM), reset
+    just before the call: ru_maxrss would include the parent's memory at the
+    spawn."""
     code = f"""
-import json, resource, sys
+import json, sys
 sys.path.insert(0, {str(ROOT / 'bench')!r})
 import numpy as np, paradyn
 from bench import random_motion
+
+def status_mb(key):
+    with open("/proc/self/status") as f:
+        return next(int(line.split()[1]) for line in f if line.startswith(key + ":")) / 1024
+
 robot = paradyn.Robot()
 q, qd, qdd = random_motion(robot, {n})
-robot.evaluate(q[:1000], qd[:1000], qdd[:1000])
-with open("/proc/self/statm") as f:
-    before = int(f.read().split()[1]) * resource.getpagesize()
-results = robot.evaluate(q, qd, qdd)
-peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+robot.evaluate(q[:1000], qd[:1000], qdd[:1000], outputs={outputs!r})
+with open("/proc/self/clear_refs", "w") as f:
+    f.write("5")  # resets VmHWM to the current resident memory
+before = status_mb("VmRSS")
+results = robot.evaluate(q, qd, qdd, outputs={outputs!r})
+peak = status_mb("VmHWM")
 arrays = sum(a.nbytes for k, a in results.items() if k not in ("q", "qd", "qdd"))
-print(json.dumps([(peak - before) / 2**20, arrays / 2**20]))
+print(json.dumps([peak - before, arrays / 2**20]))
 """
     out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True).stdout
     return json.loads(out.splitlines()[-1])
@@ -181,19 +195,23 @@ def main():
             cpp = json.loads(path.read_text())
             result[f"{name}_pipeline_ns"] = cpp["pipeline_ns"]
             result[f"{name}_stages_ns"] = {k[:-3]: v for k, v in cpp.items() if k.endswith("_ns") and k != "timer_ns"}
+    result["core_build"] = paradyn._core.build
     for key, n in sizes.items():
-        result[f"py_batch_ns_{key}"] = batch_ns(robot, n, repeats[key])
-    result["py_batch_lean_ns_1e5"] = batch_ns(robot, sizes["1e5"], repeats["1e5"], outputs=LEAN_OUTPUTS)
+        result[f"py_batch_ns_{key}"] = batch_ns(robot, n, repeats[key], outputs=ACTUATOR_OUTPUTS)
+        result[f"py_batch_all_ns_{key}"] = batch_ns(robot, n, repeats[key])
     result["py_single_us"] = single_us(robot, 300 if quick else 5000)
     result["pinocchio_ns"] = pinocchio_ns(robot, 200 if quick else 2000)
     result["ratio_vs_pinocchio"] = result["pinocchio_ns"] / result["py_batch_ns_1e5"]
-    result["ratio_vs_pinocchio_lean"] = result["pinocchio_ns"] / result["py_batch_lean_ns_1e5"]
+    result["ratio_vs_pinocchio_all"] = result["pinocchio_ns"] / result["py_batch_all_ns_1e5"]
     if "cpp_pipeline_ns" in result:
         result["ratio_vs_pinocchio_cpp"] = result["pinocchio_ns"] / result["cpp_pipeline_ns"]
-    peak, arrays = peak_memory(sizes["1e6"])
+    peak, arrays = peak_memory(sizes["1e6"], ACTUATOR_OUTPUTS)
     result.update(batch_1e6_peak_mb=peak, batch_1e6_results_mb=arrays, batch_1e6_overhead_mb=peak - arrays)
-    one = batch_ns(robot, sizes["1e6"], repeats["1e6"], threads=1)
-    two = batch_ns(robot, sizes["1e6"], repeats["1e6"], threads=2)
+    peak_all, arrays_all = peak_memory(sizes["1e6"], None)
+    result.update(batch_1e6_all_peak_mb=peak_all, batch_1e6_all_results_mb=arrays_all,
+                  batch_1e6_all_overhead_mb=peak_all - arrays_all)
+    one = batch_ns(robot, sizes["1e6"], repeats["1e6"], threads=1, outputs=ACTUATOR_OUTPUTS)
+    two = batch_ns(robot, sizes["1e6"], repeats["1e6"], threads=2, outputs=ACTUATOR_OUTPUTS)
     result.update(py_batch_ns_1e6_threads_1=one, py_batch_ns_1e6_threads_2=two, threads_speedup_2=one / two)
 
     rows = [
@@ -206,22 +224,26 @@ def main():
     rows.append(("  C++ pipeline, 99th percentile of one call", result.get("cpp_stages_ns", {}).get("pipeline_p99"),
                  "ns", ""))
     for key, n in sizes.items():
-        rows.append((f"Python batch, N = {n:,}", result[f"py_batch_ns_{key}"], "ns/sample",
+        rows.append((f"Python batch, N = {n:,}, actuator outputs", result[f"py_batch_ns_{key}"], "ns/sample",
                      "<= 300" if key == "1e5" else ""))
+    for key, n in sizes.items():
+        rows.append((f"Python batch, N = {n:,}, every output", result[f"py_batch_all_ns_{key}"], "ns/sample", ""))
     rows += [
-        (f"Python batch, N = {sizes['1e5']:,}, actuator outputs only", result["py_batch_lean_ns_1e5"],
-         "ns/sample", ""),
         ("Python evaluate_one", result["py_single_us"], "µs", "<= 5"),
         ("Pinocchio (rnea + constraint Jacobians + solve)", result["pinocchio_ns"], "ns/sample", ""),
         (f"  Pinocchio / Python batch at N = {sizes['1e5']:,}", result["ratio_vs_pinocchio"], "x", ">= 30"),
-        ("  Pinocchio / Python batch, actuator outputs only", result["ratio_vs_pinocchio_lean"], "x", ""),
+        ("  Pinocchio / Python batch, every output", result["ratio_vs_pinocchio_all"], "x", ""),
         ("  Pinocchio / C++ pipeline", result.get("ratio_vs_pinocchio_cpp"), "x", ""),
-        (f"Batch of {sizes['1e6']:,}: peak memory", peak, "MB", ""),
-        ("  its results", arrays, "MB", ""),
-        ("  peak less results", peak - arrays, "MB", "small"),
-        (f"Threads 1 / 2 at N = {sizes['1e6']:,}", result["threads_speedup_2"], "x", ""),
     ]
-    print(f"paradyn benchmarks on {result['cpu']}, {result['nproc']} cores" + (" (--quick)" if quick else ""))
+    for label, (p, a) in (("actuator outputs", (peak, arrays)), ("every output", (peak_all, arrays_all))):
+        rows += [
+            (f"Batch of {sizes['1e6']:,}, {label}: peak memory", p, "MB", ""),
+            ("  its results", a, "MB", ""),
+            ("  peak less results", p - a, "MB", "small"),
+        ]
+    rows.append((f"Threads 1 / 2 at N = {sizes['1e6']:,}", result["threads_speedup_2"], "x", ""))
+    print(f"paradyn benchmarks on {result['cpu']}, {result['nproc']} cores, core build {result['core_build']}"
+          + (" (--quick)" if quick else ""))
     print(f"{'':50s} {'value':>12s}  {'unit':10s} target")
     for label, value, unit, target in rows:
         if value is not None:

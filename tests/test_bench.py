@@ -7,8 +7,8 @@ import pathlib
 import subprocess
 import sys
 
-KEYS = ("py_batch_ns_1e3", "py_batch_ns_1e5", "py_batch_ns_1e6", "py_single_us", "pinocchio_ns",
-        "ratio_vs_pinocchio", "batch_1e6_peak_mb", "threads_speedup_2")
+KEYS = ("py_batch_ns_1e3", "py_batch_ns_1e5", "py_batch_ns_1e6", "py_batch_all_ns_1e5", "py_single_us",
+        "pinocchio_ns", "ratio_vs_pinocchio", "batch_1e6_peak_mb", "batch_1e6_all_peak_mb", "threads_speedup_2")
 
 
 def test_quick_benchmark_ends_with_its_json():
@@ -19,3 +19,4 @@ def test_quick_benchmark_ends_with_its_json():
     assert result["quick"] is True
     for key in KEYS:
         assert result[key] > 0, key
+    assert result["core_build"] in ("_core_baseline", "_core_x86_64_v3")
