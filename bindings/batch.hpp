@@ -1,12 +1,9 @@
 // What every batch binding shares: the samples' array type, writing a vector
-// into an output row, output buffers, and splitting the samples over threads.
+// into an output row, and splitting the samples over threads.
 #pragma once
 
 #include <algorithm>
 #include <atomic>
-#include <cstdlib>
-#include <new>
-#include <sys/mman.h>
 #include <cstring>
 #include <thread>
 #include <type_traits>
@@ -25,26 +22,6 @@ namespace nb = nanobind;
 using Samples = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
 
 inline void put(double* out, const Vec3& v) { std::memcpy(out, v.data(), 3 * sizeof(double)); }
-
-// An output array of `count` doubles, freed with std::free. One of 2 MiB or
-// more is aligned to 2 MiB and its whole 2 MiB pages are asked to be huge pages: a
-// page fault per 2 MiB instead of per 4 kB takes 15-20 % off a batch of
-// every output (docs/performance.md). A hint: without it, small pages.
-inline double* output_buffer(size_t count) {
-  constexpr size_t kHugePage = size_t{2} << 20;
-  const size_t bytes = std::max<size_t>(count, 1) * sizeof(double);
-  void* p = nullptr;
-  if (bytes < kHugePage) {
-    p = std::malloc(bytes);
-  } else if (posix_memalign(&p, kHugePage, bytes) != 0) {
-    p = nullptr;
-  }
-  if (!p) throw std::bad_alloc();
-#ifdef MADV_HUGEPAGE
-  if (bytes >= kHugePage) madvise(p, bytes / kHugePage * kHugePage, MADV_HUGEPAGE);
-#endif
-  return static_cast<double*>(p);
-}
 
 // How many threads to split n samples over: `threads` (0: all cores), at
 // most one per 256 samples, at least one.

@@ -17,6 +17,7 @@
 #include <nanobind/stl/vector.h>
 
 #include "batch.hpp"
+#include "output_buffers.hpp"
 #include "paradyn/paradyn.hpp"
 
 namespace nb = nanobind;
@@ -262,8 +263,8 @@ nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd,
   for (const Output& o : outputs()) {
     if (!wanted(o)) continue;
     const size_t count = n * o.size();
-    double* buffer = bindings::output_buffer(count);
-    nb::capsule owner(buffer, [](void* p) noexcept { std::free(p); });
+    double* buffer = bindings::OutputBuffers::acquire(count);
+    nb::capsule owner(buffer, [](void* p) noexcept { bindings::OutputBuffers::release(p); });
     std::vector<size_t> shape{n};
     shape.insert(shape.end(), o.shape.begin(), o.shape.end());
     result[o.name] = nb::ndarray<nb::numpy, double>(buffer, shape.size(), shape.data(), owner);
