@@ -181,16 +181,17 @@ def main():
     parser.add_argument("--quick", action="store_true", help="small N, for a smoke test")
     parser.add_argument("--cpp", type=pathlib.Path, help="bench_core's JSON (-march=native build)")
     parser.add_argument("--cpp-portable", type=pathlib.Path, help="bench_core's JSON (default flags)")
+    parser.add_argument("--cpp-x86-64-v3", type=pathlib.Path, help="bench_core's JSON (-march=x86-64-v3 build)")
     args = parser.parse_args()
 
     quick = args.quick
     # The JSON keys keep their names; with --quick they hold the smaller N's figures.
     sizes = {"1e3": 1_000, "1e5": 10_000 if quick else 100_000, "1e6": 20_000 if quick else 1_000_000}
-    repeats = {"1e3": 50 if quick else 500, "1e5": 5 if quick else 11, "1e6": 3 if quick else 5}
+    repeats = {"1e3": 50 if quick else 500, "1e5": 5 if quick else 21, "1e6": 3 if quick else 5}
     robot = paradyn.Robot()
     result = {"quick": quick, "sizes": sizes, "nproc": os.cpu_count(), "cpu": cpu_model()}
 
-    for name, path in (("cpp", args.cpp), ("cpp_portable", args.cpp_portable)):
+    for name, path in (("cpp", args.cpp), ("cpp_portable", args.cpp_portable), ("cpp_x86_64_v3", args.cpp_x86_64_v3)):
         if path:
             cpp = json.loads(path.read_text())
             result[f"{name}_pipeline_ns"] = cpp["pipeline_ns"]
@@ -217,6 +218,7 @@ def main():
     rows = [
         ("C++ pipeline (evaluate), -march=native", result.get("cpp_pipeline_ns"), "ns/sample", "<= 500"),
         ("C++ pipeline, default flags", result.get("cpp_portable_pipeline_ns"), "ns/sample", ""),
+        ("C++ pipeline, -march=x86-64-v3", result.get("cpp_x86_64_v3_pipeline_ns"), "ns/sample", ""),
     ]
     for stage, ns in result.get("cpp_stages_ns", {}).items():
         if stage not in ("pipeline", "pipeline_p99"):

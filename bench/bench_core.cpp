@@ -164,17 +164,12 @@ int main(int argc, char** argv) {
   const double t_diag = alone(all, [&](Data& d, size_t i) { diagnostics(model, d, diagnosed[i % kBlock]); });
   const auto [t_pipeline, t_p99] = bench.pipeline();
 
-#ifdef PARADYN_BENCH_NATIVE
-  const bool native = true;
-#else
-  const bool native = false;
-#endif
   std::printf(
-      "{\"samples\": %zu, \"passes\": %d, \"native\": %s, \"pipeline_ns\": %.1f, \"pipeline_p99_ns\": %.1f, "
+      "{\"samples\": %zu, \"passes\": %d, \"march\": \"%s\", \"pipeline_ns\": %.1f, \"pipeline_p99_ns\": %.1f, "
       "\"positions_ns\": %.1f, \"velocities_ns\": %.1f, \"accelerations_ns\": %.1f, "
       "\"virtual_velocities_ns\": %.1f, \"inverse_dynamics_ns\": %.1f, \"newton_euler_ns\": %.1f, "
       "\"diagnostics_ns\": %.1f, \"timer_ns\": %.2f, \"checksum\": %.17g}\n",
-      n, passes, native ? "true" : "false", t_pipeline, t_p99, t_pos, t_vel, t_acc, t_virt, t_dyn, t_newton,
+      n, passes, PARADYN_BENCH_MARCH, t_pipeline, t_p99, t_pos, t_vel, t_acc, t_virt, t_dyn, t_newton,
       t_diag, timer, bench.checksum());
   return 0;
 }
