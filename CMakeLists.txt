@@ -6,19 +6,26 @@ project(paradyn_python LANGUAGES CXX)
 find_package(Python 3.11 COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(nanobind CONFIG REQUIRED)
 
-# On x86-64, the core and bindings are built twice: for any x86-64 CPU, and
-# for x86-64-v3 (AVX2, FMA), about 15 % faster per sample; paradyn/_core.py
-# imports the second when the CPU has those instructions.
+# On x86-64, the core and bindings are built for any x86-64 CPU and, as far
+# as the compiler can, for x86-64-v3 (AVX2, FMA) and x86-64-v4 (AVX-512),
+# each faster per sample; paradyn/_core.py imports the fastest the CPU runs.
 include(CheckCXXCompilerFlag)
+set(levels "")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  check_cxx_compiler_flag(-march=x86-64-v3 PARADYN_COMPILER_HAS_X86_64_V3)
+  foreach(level v3 v4)
+    check_cxx_compiler_flag(-march=x86-64-${level} PARADYN_COMPILER_HAS_X86_64_${level})
+    if(PARADYN_COMPILER_HAS_X86_64_${level})
+      list(APPEND levels ${level})
+    endif()
+  endforeach()
 endif()
-set(PARADYN_BUILD_X86_64_V3 ${PARADYN_COMPILER_HAS_X86_64_V3} CACHE BOOL "" FORCE)
+set(PARADYN_X86_64_LEVELS "${levels}" CACHE STRING "" FORCE)
 set(PARADYN_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 add_subdirectory(core)
 
 # NOMINSIZE: the batch loop runs in the bindings; -Os, nanobind's default,
-# slows it. Each build has its own nanobind domain, so both can be loaded.
+# slows it. Each build has its own nanobind domain, so that all can be loaded
+# in one process.
 function(paradyn_add_extension name core)
   nanobind_add_module(${name} NB_STATIC NOMINSIZE NB_DOMAIN ${name}
                       bindings/paradyn_core.cpp bindings/csv_format.cpp bindings/forward_kinematics.cpp)
@@ -29,7 +36,8 @@ function(paradyn_add_extension name core)
 endfunction()
 
 paradyn_add_extension(_core_baseline paradyn::paradyn)
-if(PARADYN_BUILD_X86_64_V3)
-  paradyn_add_extension(_core_x86_64_v3 paradyn::paradyn_x86_64_v3)
-  target_compile_options(_core_x86_64_v3 PRIVATE -march=x86-64-v3)
-endif()
+foreach(level IN LISTS PARADYN_X86_64_LEVELS)
+  paradyn_add_extension(_core_x86_64_${level} paradyn::paradyn_x86_64_${level})
+  paradyn_x86_64_options(${level} options)
+  target_compile_options(_core_x86_64_${level} PRIVATE ${options})
+endforeach()

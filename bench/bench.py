@@ -181,7 +181,8 @@ def main():
     parser.add_argument("--quick", action="store_true", help="small N, for a smoke test")
     parser.add_argument("--cpp", type=pathlib.Path, help="bench_core's JSON (-march=native build)")
     parser.add_argument("--cpp-portable", type=pathlib.Path, help="bench_core's JSON (default flags)")
-    parser.add_argument("--cpp-x86-64-v3", type=pathlib.Path, help="bench_core's JSON (-march=x86-64-v3 build)")
+    parser.add_argument("--cpp-x86-64-v3", type=pathlib.Path, help="bench_core's JSON (x86-64-v3 build)")
+    parser.add_argument("--cpp-x86-64-v4", type=pathlib.Path, help="bench_core's JSON (x86-64-v4 build)")
     args = parser.parse_args()
 
     quick = args.quick
@@ -191,7 +192,9 @@ def main():
     robot = paradyn.Robot()
     result = {"quick": quick, "sizes": sizes, "nproc": os.cpu_count(), "cpu": cpu_model()}
 
-    for name, path in (("cpp", args.cpp), ("cpp_portable", args.cpp_portable), ("cpp_x86_64_v3", args.cpp_x86_64_v3)):
+    cpp_builds = (("cpp", args.cpp), ("cpp_portable", args.cpp_portable), ("cpp_x86_64_v3", args.cpp_x86_64_v3),
+                  ("cpp_x86_64_v4", args.cpp_x86_64_v4))
+    for name, path in cpp_builds:
         if path:
             cpp = json.loads(path.read_text())
             result[f"{name}_pipeline_ns"] = cpp["pipeline_ns"]
@@ -218,7 +221,8 @@ def main():
     rows = [
         ("C++ pipeline (evaluate), -march=native", result.get("cpp_pipeline_ns"), "ns/sample", "<= 500"),
         ("C++ pipeline, default flags", result.get("cpp_portable_pipeline_ns"), "ns/sample", ""),
-        ("C++ pipeline, -march=x86-64-v3", result.get("cpp_x86_64_v3_pipeline_ns"), "ns/sample", ""),
+        ("C++ pipeline, x86-64-v3 build", result.get("cpp_x86_64_v3_pipeline_ns"), "ns/sample", ""),
+        ("C++ pipeline, x86-64-v4 build", result.get("cpp_x86_64_v4_pipeline_ns"), "ns/sample", ""),
     ]
     for stage, ns in result.get("cpp_stages_ns", {}).items():
         if stage not in ("pipeline", "pipeline_p99"):

@@ -394,20 +394,28 @@ class OneSample {
   std::vector<nb::object> cache_;
 };
 
-// Whether this CPU, and its operating system, run the x86-64-v3 build.
-bool cpu_has_x86_64_v3() {
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12
+// Whether this CPU, and its operating system, run the build for x86-64 level
+// 3 (AVX2, FMA) or 4 (AVX-512).
+bool cpu_has_x86_64_level(int level) {
+#if defined(__x86_64__) && defined(__GNUC__)
   __builtin_cpu_init();
-  return __builtin_cpu_supports("x86-64-v3");
-#elif defined(__x86_64__) && defined(__GNUC__)
+#if !defined(__clang__) && __GNUC__ >= 12
+  if (level == 3) return __builtin_cpu_supports("x86-64-v3");
+  if (level == 4) return __builtin_cpu_supports("x86-64-v4");
+#else
   // The level's features that this compiler can ask for; every CPU with
   // them has the level's others (F16C, LZCNT, MOVBE) too.
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
-         __builtin_cpu_supports("bmi2");
-#else
-  return false;
+  const bool v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                  __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2");
+  const bool v4 = v3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                  __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
+                  __builtin_cpu_supports("avx512vl");
+  if (level == 3) return v3;
+  if (level == 4) return v4;
 #endif
+#endif
+  (void)level;
+  return false;
 }
 
 #define PARADYN_STRINGIFY(name) #name
@@ -419,11 +427,13 @@ void bind_csv_format(nb::module_& m);
 void bind_forward_kinematics(nb::module_& m);
 
 // The same module is built for any CPU (_core_baseline) and, on x86-64, for
-// x86-64-v3 (_core_x86_64_v3); paradyn/_core.py imports one of them.
+// x86-64-v3 and -v4 (_core_x86_64_v3, _core_x86_64_v4); paradyn/_core.py
+// imports one of them.
 NB_MODULE(PARADYN_EXTENSION, m) {
   m.doc() = "paradyn's C++ core: the inverse model of the 3-DOF parallel robot with prismatic actuators.";
   m.attr("build") = PARADYN_NAME(PARADYN_EXTENSION);
-  m.def("cpu_has_x86_64_v3", &cpu_has_x86_64_v3, "Whether this CPU runs the x86-64-v3 build (AVX2, FMA).");
+  m.def("cpu_has_x86_64_level", &cpu_has_x86_64_level, "level"_a,
+        "Whether this CPU runs the build for x86-64 level 3 (AVX2, FMA) or 4 (AVX-512).");
 
   nb::class_<Parameters>(m, "Parameters", "Dimensions (m), masses (kg) and inertias (kg m^2); None takes the default.")
       .def(nb::init<>())

@@ -66,14 +66,27 @@ endfunction()
 paradyn_add_core_library(paradyn)
 add_library(paradyn::paradyn ALIAS paradyn)
 
-# The same library for x86-64-v3 (AVX2, FMA), for a build that chooses
-# between the two at run time, as the Python extension does.
-option(PARADYN_BUILD_X86_64_V3 "Also build the core for x86-64-v3, as paradyn::paradyn_x86_64_v3" OFF)
-if(PARADYN_BUILD_X86_64_V3)
-  paradyn_add_core_library(paradyn_x86_64_v3)
-  target_compile_options(paradyn_x86_64_v3 PRIVATE -march=x86-64-v3)
-  add_library(paradyn::paradyn_x86_64_v3 ALIAS paradyn_x86_64_v3)
-endif()
+# The compiler options of the build for an x86-64 level (v3: AVX2 and FMA;
+# v4: AVX-512). v4 is tuned for an AVX-512 core: with the generic tuning it
+# runs no faster than v3, with this one 8 % faster (docs/performance.md).
+function(paradyn_x86_64_options level out)
+  set(options -march=x86-64-${level})
+  if(level STREQUAL "v4")
+    list(APPEND options -mtune=skylake-avx512)
+  endif()
+  set(${out} ${options} PARENT_SCOPE)
+endfunction()
+
+# The same library for these x86-64 levels too, as
+# paradyn::paradyn_x86_64_<level>, for a build that chooses among them at
+# run time, as the Python extension does.
+set(PARADYN_X86_64_LEVELS "" CACHE STRING "x86-64 levels (v3, v4) to also build the core for")
+foreach(level IN LISTS PARADYN_X86_64_LEVELS)
+  paradyn_add_core_library(paradyn_x86_64_${level})
+  paradyn_x86_64_options(${level} options)
+  target_compile_options(paradyn_x86_64_${level} PRIVATE ${options})
+  add_library(paradyn::paradyn_x86_64_${level} ALIAS paradyn_x86_64_${level})
+endforeach()
 
 # cmake --install: the headers, the library and the CMake package
 # (find_package(paradyn) gives paradyn::paradyn). Off inside another build,

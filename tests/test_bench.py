@@ -19,4 +19,4 @@ def test_quick_benchmark_ends_with_its_json():
     assert result["quick"] is True
     for key in KEYS:
         assert result[key] > 0, key
-    assert result["core_build"] in ("_core_baseline", "_core_x86_64_v3")
+    assert result["core_build"] in ("_core_baseline", "_core_x86_64_v3", "_core_x86_64_v4")

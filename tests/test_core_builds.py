@@ -1,6 +1,7 @@
-"""The two builds of the C++ core (any x86-64 CPU, and x86-64-v3) and the
+"""The builds of the C++ core (any x86-64 CPU, x86-64-v3, x86-64-v4) and the
 large output buffers."""
 
+import importlib
 import json
 import os
 import subprocess
@@ -36,30 +37,44 @@ def batches(env):
     return json.loads(done.stdout)
 
 
+def runnable_builds():
+    """The builds of the extension installed here that this CPU runs, fastest first."""
+    builds = []
+    for name, level in (("x86_64_v4", 4), ("x86_64_v3", 3)):
+        try:
+            importlib.import_module(f"paradyn._core_{name}")
+        except ImportError:
+            continue
+        if _core_baseline.cpu_has_x86_64_level(level):
+            builds.append(name)
+    return builds + ["baseline"]
+
+
 def test_the_core_in_use_is_the_fastest_build_this_cpu_runs():
-    try:
-        from paradyn import _core_x86_64_v3  # noqa: F401
-        built = True
-    except ImportError:
-        built = False
-    fastest = "_core_x86_64_v3" if built and _core_baseline.cpu_has_x86_64_v3() else "_core_baseline"
-    assert _core.build == fastest
+    assert _core.build == "_core_" + runnable_builds()[0]
 
 
-def test_both_builds_give_the_same_results_to_round_off():
+def test_every_build_gives_the_baseline_results_to_round_off():
     env = dict(os.environ)
-    env.pop("PARADYN_CORE", None)
-    chosen = batches(env)
     baseline = batches(dict(env, PARADYN_CORE="baseline"))
     assert baseline.pop("build") == "_core_baseline"
-    assert chosen.pop("build") == _core.build
-    for key, arrays in baseline.items():
-        for name, values in arrays.items():
-            ours, theirs = np.array(chosen[key][name]), np.array(values)
-            # FMA contraction in x86-64-v3 rounds differently; the Jacobian's
-            # condition number amplifies it.
-            scale = max(1.0, np.abs(theirs).max())
-            assert np.abs(ours - theirs).max() <= 1e-10 * scale, (key, name)
+    for build in runnable_builds()[:-1]:
+        results = batches(dict(env, PARADYN_CORE=build))
+        assert results.pop("build") == "_core_" + build
+        for key, arrays in baseline.items():
+            for name, values in arrays.items():
+                ours, theirs = np.array(results[key][name]), np.array(values)
+                # FMA contraction rounds differently; the Jacobian's
+                # condition number amplifies it.
+                scale = max(1.0, np.abs(theirs).max())
+                assert np.abs(ours - theirs).max() <= 1e-10 * scale, (build, key, name)
+
+
+def test_a_build_named_in_the_environment_is_checked():
+    code = "import paradyn"
+    env = dict(os.environ, PARADYN_CORE="x86_64_v9")
+    done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    assert done.returncode != 0 and "PARADYN_CORE: expected baseline, x86_64_v3 or x86_64_v4" in done.stderr
 
 
 def test_a_large_batch_in_huge_page_buffers_equals_small_batches(rng, paper_robot):
