@@ -20,6 +20,10 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   endforeach()
 endif()
 set(PARADYN_X86_64_LEVELS "${levels}" CACHE STRING "" FORCE)
+# Each extension keeps its core's symbols to itself: no build of the core
+# (nor of its Eigen code) can be bound to another's, whatever the dlopen flags.
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 set(PARADYN_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 add_subdirectory(core)
 
