@@ -9,9 +9,10 @@ find_package(nanobind CONFIG REQUIRED)
 # On x86-64, the core and bindings are built for any x86-64 CPU and, as far
 # as the compiler can, for x86-64-v3 (AVX2, FMA) and x86-64-v4 (AVX-512),
 # each faster per sample; paradyn/_core.py imports the fastest the CPU runs.
+# -DPARADYN_X86_64_LEVELS= (empty) builds the baseline alone.
 include(CheckCXXCompilerFlag)
 set(levels "")
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT CMAKE_OSX_ARCHITECTURES)
   foreach(level v3 v4)
     check_cxx_compiler_flag(-march=x86-64-${level} PARADYN_COMPILER_HAS_X86_64_${level})
     if(PARADYN_COMPILER_HAS_X86_64_${level})
@@ -19,7 +20,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     endif()
   endforeach()
 endif()
-set(PARADYN_X86_64_LEVELS "${levels}" CACHE STRING "" FORCE)
+set(PARADYN_X86_64_LEVELS "${levels}" CACHE STRING "x86-64 levels (v3, v4) to build the extension for too")
 # Each extension keeps its core's symbols to itself: no build of the core
 # (nor of its Eigen code) can be bound to another's, whatever the dlopen flags.
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)

@@ -15,6 +15,7 @@ add_subdirectory(../core paradyn)
 add_executable(bench_core bench_core.cpp)
 target_link_libraries(bench_core PRIVATE paradyn::paradyn)
 target_compile_definitions(bench_core PRIVATE PARADYN_BENCH_MARCH="${PARADYN_BENCH_MARCH}")
+paradyn_scalar_code(bench_core)  # the core's inline code compiled alike on both sides
 if(PARADYN_BENCH_MARCH MATCHES "^x86-64-(v[34])$")
   paradyn_x86_64_options(${CMAKE_MATCH_1} options)
 elseif(PARADYN_BENCH_MARCH)

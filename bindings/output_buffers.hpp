@@ -41,9 +41,9 @@ class OutputBuffers {
 
   static size_t& size_of(void* buffer) { return *reinterpret_cast<size_t*>(static_cast<char*>(buffer) - kHeader); }
 
-  // A buffer of 2 MiB or more starts on a 2 MiB boundary and its whole 2 MiB
-  // pages are hinted to be huge pages: a fault per 2 MiB, not per 4 kB, the
-  // first time it is filled. A hint: without it, small pages.
+  // The allocation of a buffer of 2 MiB or more starts on a 2 MiB boundary
+  // and its whole 2 MiB pages are hinted to be huge pages: a fault per 2 MiB,
+  // not per 4 kB, the first time it is filled. A hint: without it, small pages.
   static void* allocate(size_t bytes) {
     const bool huge = bytes >= kHugePage;
     void* base = nullptr;
@@ -74,14 +74,18 @@ class OutputBuffers {
   void keep(void* buffer) noexcept {
     const size_t bytes = size_of(buffer);
     if (bytes > kKeptBytes) return free_buffer(buffer);
-    const std::lock_guard<std::mutex> lock(mutex_);
-    while (kept_bytes_ + bytes > kKeptBytes) {
-      kept_bytes_ -= size_of(kept_.front());
-      free_buffer(kept_.front());
-      kept_.pop_front();
+    try {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      while (kept_bytes_ + bytes > kKeptBytes) {
+        kept_bytes_ -= size_of(kept_.front());
+        free_buffer(kept_.front());
+        kept_.pop_front();
+      }
+      kept_.push_back(buffer);
+      kept_bytes_ += bytes;
+    } catch (...) {  // no room to keep it: free it
+      free_buffer(buffer);
     }
-    kept_.push_back(buffer);
-    kept_bytes_ += bytes;
   }
 
   std::mutex mutex_;

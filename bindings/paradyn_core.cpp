@@ -237,8 +237,9 @@ Failure evaluate_range(const Model& model, const double* q, const double* qd, co
 
 // Evaluates every sample, split over `threads` threads (0: all cores), into
 // the named outputs (None: all of the method's); returns the arrays and, when
-// a sample fails, (index, leg, reason) of the first failure (the arrays are
-// then incomplete). Fewer outputs cost less: diagnostics only run for theirs.
+// a sample fails, (index, leg, reason) of the first failure (the arrays then
+// hold stale values, from reused buffers, where samples were not evaluated).
+// Fewer outputs cost less: diagnostics only run for theirs.
 nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd, const std::string& method,
                          unsigned threads, std::optional<std::vector<std::string>> names) {
   const size_t n = q.shape(0);

@@ -41,12 +41,13 @@ def runnable_builds():
     """The builds of the extension installed here that this CPU runs, fastest first."""
     builds = []
     for name, level in (("x86_64_v4", 4), ("x86_64_v3", 3)):
+        if not _core_baseline.cpu_has_x86_64_level(level):
+            continue  # importing it could already use instructions this CPU lacks
         try:
             importlib.import_module(f"paradyn._core_{name}")
         except ImportError:
             continue
-        if _core_baseline.cpu_has_x86_64_level(level):
-            builds.append(name)
+        builds.append(name)
     return builds + ["baseline"]
 
 
@@ -79,7 +80,7 @@ def test_a_build_named_in_the_environment_is_checked():
 
 def test_a_large_batch_in_huge_page_buffers_equals_small_batches(rng, paper_robot):
     # 200 000 samples of (leg,) arrays are 4.8 MB each: above the 2 MiB from
-    # which the buffers are aligned to 2 MiB for huge pages.
+    # which the buffers are allocated on a 2 MiB boundary for huge pages.
     q, qd, qdd = random_motion(rng, paper_robot.home_height, 200_000)
     outputs = ("stroke", "force", "jacobian")
     whole = paper_robot.evaluate(q, qd, qdd, outputs=outputs)
@@ -88,3 +89,10 @@ def test_a_large_batch_in_huge_page_buffers_equals_small_batches(rng, paper_robo
                                     outputs=outputs)
         for name in outputs:
             np.testing.assert_array_equal(whole[name][start:start + 1000], part[name])
+
+
+def test_an_empty_paradyn_core_chooses_as_when_unset():
+    code = "import paradyn._core as c; print(c.build)"
+    done = subprocess.run([sys.executable, "-c", code], env=dict(os.environ, PARADYN_CORE=""),
+                          capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == _core.build

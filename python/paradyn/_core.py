@@ -17,7 +17,7 @@ _LEVELS = {"x86_64_v4": 4, "x86_64_v3": 3}  # fastest first
 
 
 def _load():
-    chosen = os.environ.get("PARADYN_CORE")
+    chosen = os.environ.get("PARADYN_CORE") or None  # empty: unset
     if chosen is not None and chosen != "baseline" and chosen not in _LEVELS:
         raise ImportError(f"PARADYN_CORE: expected baseline, x86_64_v3 or x86_64_v4, got {chosen!r}")
     if chosen in _LEVELS and not _core_baseline.cpu_has_x86_64_level(_LEVELS[chosen]):
