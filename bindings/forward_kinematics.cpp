@@ -10,6 +10,7 @@
 #include <nanobind/stl/string.h>
 
 #include "batch.hpp"
+#include "output_buffers.hpp"
 #include "paradyn/paradyn.hpp"
 
 namespace nb = nanobind;
@@ -18,26 +19,11 @@ using namespace paradyn;
 
 namespace {
 
+using bindings::OutputArray;
 using bindings::parallel_for;
 using bindings::put;
 using bindings::Samples;
 using bindings::thread_count;
-using Array = nb::ndarray<nb::numpy>;
-
-// A new numpy array of n samples of `width` values (width 0: one value per
-// sample), owned by Python.
-template <typename T>
-struct Buffer {
-  T* data;
-  Array array;
-  Buffer(size_t n, size_t width) {
-    const size_t count = std::max<size_t>(n * std::max<size_t>(width, 1), 1);
-    data = new T[count]();
-    nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<T*>(p); });
-    const size_t shape[2] = {n, width};
-    array = Array(data, width ? 2 : 1, shape, owner, nullptr, nb::dtype<T>());
-  }
-};
 
 Eigen::Map<const Vec3> row(const Samples& a, size_t s) { return Eigen::Map<const Vec3>(a.data() + 3 * s); }
 
@@ -58,9 +44,9 @@ nb::dict forward_kinematics_batch(const Model& model, Samples strokes, Samples q
                                 " samples, got " + std::to_string(q0.shape(0)));
   }
   const NewtonOptions options{max_iterations, tolerance};
-  Buffer<double> q(n, 3), residual(n, 0);
-  Buffer<std::int32_t> iterations(n, 0);
-  Buffer<std::uint8_t> status(n, 0);
+  OutputArray<double> q({n, 3}), residual({n});
+  OutputArray<std::int32_t> iterations({n});
+  OutputArray<std::uint8_t> status({n});
   const auto work = [&](unsigned, size_t begin, size_t end) {
     Data data(model);
     for (size_t s = begin; s < end; ++s) {
@@ -96,8 +82,8 @@ nb::dict assembly_modes_one(const Model& model, Samples strokes, double min_widt
   }
   if (status != Status::ok) throw std::invalid_argument(describe(status));
   const size_t m = static_cast<size_t>(modes.count);
-  Buffer<double> q(m, 3), residual(m, 0);
-  Buffer<bool> certified(m, 0);
+  OutputArray<double> q({m, 3}), residual({m});
+  OutputArray<bool> certified({m});
   for (size_t k = 0; k < m; ++k) {
     put(q.data + 3 * k, modes.mode[k].q);
     residual.data[k] = modes.mode[k].residual;
@@ -118,8 +104,8 @@ nb::dict forward_rates_batch(const Model& model, Samples q, Samples stroke_rate,
   const size_t n = q.shape(0);
   require_samples("stroke_rate", stroke_rate, n);
   require_samples("stroke_accel", stroke_accel, n);
-  Buffer<double> qd(n, 3), qdd(n, 3);
-  Buffer<std::uint8_t> status(n, 0);
+  OutputArray<double> qd({n, 3}), qdd({n, 3});
+  OutputArray<std::uint8_t> status({n});
   parallel_for(n, thread_count(n, threads), [&](unsigned, size_t begin, size_t end) {
     Data data(model);
     for (size_t s = begin; s < end; ++s) {
@@ -145,10 +131,10 @@ nb::dict measure_poses_batch(const Model& model, Samples q, double stroke_min, d
                              double force_max, unsigned threads) {
   const JointLimits limits{stroke_min, stroke_max, hooke_angle_max, ball_angle_max, platform_tilt_max};
   const size_t n = q.shape(0);
-  Buffer<std::uint8_t> status(n, 0);
-  Buffer<bool> within(n, 0);
-  Buffer<double> stroke(n, 3), hooke(n, 3), ball(n, 3), tilt(n, 0), sine(n, 3), det(n, 0), cond(n, 0);
-  Buffer<double> static_force(n, 3), gain(n, 3), payload(n, 0);
+  OutputArray<std::uint8_t> status({n});
+  OutputArray<bool> within({n});
+  OutputArray<double> stroke({n, 3}), hooke({n, 3}), ball({n, 3}), tilt({n}), sine({n, 3}), det({n}), cond({n});
+  OutputArray<double> static_force({n, 3}), gain({n, 3}), payload({n});
   parallel_for(n, thread_count(n, threads), [&](unsigned, size_t begin, size_t end) {
     Data data(model);
     PoseMeasures m;

@@ -1,4 +1,5 @@
-// The output arrays of the batches. The buffers of a dropped result are kept
+// The output arrays of the batches (inverse model, forward kinematics,
+// workspace measures). The buffers of a dropped result are kept
 // for the next batch that asks for the same size (a loop over equal chunks,
 // repeated calls): reused memory costs no page faults, which otherwise take
 // 10-30 % of a batch (docs/performance.md). At most kKeptBytes stay kept,
@@ -12,6 +13,10 @@
 #include <mutex>
 #include <new>
 #include <sys/mman.h>
+#include <vector>
+
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
 
 namespace paradyn::bindings {
 
@@ -19,11 +24,11 @@ class OutputBuffers {
  public:
   static constexpr size_t kKeptBytes = size_t{256} << 20;
 
-  // Room for `count` doubles, 64-byte aligned; give it back with release().
-  static double* acquire(size_t count) {
-    const size_t bytes = std::max<size_t>(count, 1) * sizeof(double);
-    if (void* kept = instance().take(bytes)) return static_cast<double*>(kept);
-    return static_cast<double*>(allocate(bytes));
+  // Room for `bytes` (at least one), 64-byte aligned; give it back with release().
+  static void* acquire(size_t bytes) {
+    bytes = std::max<size_t>(bytes, 1);
+    if (void* kept = instance().take(bytes)) return kept;
+    return allocate(bytes);
   }
 
   // For a capsule's destructor: keeps the buffer for reuse, or frees it.
@@ -91,6 +96,22 @@ class OutputBuffers {
   std::mutex mutex_;
   std::deque<void*> kept_;  // oldest first
   size_t kept_bytes_ = 0;
+};
+
+// A new numpy array of `shape`, C order, that owns a buffer of OutputBuffers.
+template <typename T>
+struct OutputArray {
+  T* data;
+  nanobind::ndarray<nanobind::numpy> array;
+
+  explicit OutputArray(const std::vector<size_t>& shape) {
+    size_t count = 1;
+    for (size_t extent : shape) count *= extent;
+    data = static_cast<T*>(OutputBuffers::acquire(count * sizeof(T)));
+    nanobind::capsule owner(data, [](void* p) noexcept { OutputBuffers::release(p); });
+    array = nanobind::ndarray<nanobind::numpy>(data, shape.size(), shape.data(), owner, nullptr,
+                                               nanobind::dtype<T>());
+  }
 };
 
 }  // namespace paradyn::bindings

@@ -263,13 +263,11 @@ nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd,
   nb::dict result;
   for (const Output& o : outputs()) {
     if (!wanted(o)) continue;
-    const size_t count = n * o.size();
-    double* buffer = bindings::OutputBuffers::acquire(count);
-    nb::capsule owner(buffer, [](void* p) noexcept { bindings::OutputBuffers::release(p); });
     std::vector<size_t> shape{n};
     shape.insert(shape.end(), o.shape.begin(), o.shape.end());
-    result[o.name] = nb::ndarray<nb::numpy, double>(buffer, shape.size(), shape.data(), owner);
-    columns.push_back({&o, buffer});
+    const bindings::OutputArray<double> output(shape);
+    result[o.name] = output.array;
+    columns.push_back({&o, output.data});
   }
 
   const unsigned count = bindings::thread_count(n, threads);
