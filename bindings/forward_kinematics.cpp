@@ -240,10 +240,15 @@ void bind_forward_kinematics(nb::module_& m) {
   m.attr("STATUS_SINGULAR_SLIDER") = static_cast<int>(Status::singular_slider);
   m.attr("MAX_PROVEN_COORDINATES") = kMaxProvenCoordinates;
   m.attr("ASSEMBLY_SEARCH_STARTS") = AssemblySearchOptions().starts;
-  // The statuses of a singular pose (is_singular), whose results are kept with their measure.
+  // Every status by name, and those of a singular pose (is_singular), whose
+  // results are kept with their measure.
+  nb::dict codes;
   nb::list singular;
   for (int code = 0; code < 256; ++code) {  // every value of the uint8_t Status
-    if (is_singular(static_cast<Status>(code))) singular.append(code);
+    const Status status = static_cast<Status>(code);
+    if (std::string(status_name(status)) != "unknown") codes[status_name(status)] = code;
+    if (is_singular(status)) singular.append(code);
   }
+  m.attr("STATUS_CODES") = codes;
   m.attr("SINGULAR_STATUSES") = nb::tuple(singular);
 }

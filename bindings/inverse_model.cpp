@@ -1,6 +1,6 @@
-// Python bindings of the inverse model: the table of named outputs, the
-// batch evaluation of N samples over threads, and the single sample behind
-// Robot.evaluate_one. No math here.
+// Python bindings of the inverse model: the core's batch (batch.hpp) over
+// threads into numpy arrays, the single sample behind Robot.evaluate_one,
+// and the table of named outputs. No math here.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -27,388 +27,18 @@ using namespace paradyn;
 namespace {
 
 using bindings::parallel_for;
-using bindings::put;
-using bindings::row;
 using bindings::Samples;
 
-// One evaluated sample, as the output table reads it.
-struct Sample {
-  const Model& model;
-  const Data& data;
-  const Diagnostics& diagnostics;
-  const Reactions& reactions;
-};
-
-// The axes of an output after the sample axis: the legs (n), the
-// coordinates (k), or 3 (xyz, or a leg's three joints).
-enum class Axis : std::uint8_t { leg, coordinate, three };
-
-// What an output needs computed beyond the inverse model.
-enum class Needs : std::uint8_t { nothing, diagnostics, reactions, virtual_rates };
-
-// One named output: its axes, unit and meaning, what it needs, whether it
-// exists for the paper's robot only, and how to fill one sample's values in
-// C order. A plain function pointer, as it runs once per output and sample.
-struct Output {
-  const char* name;
-  std::vector<Axis> axes;
-  const char* unit;
-  const char* meaning;
-  void (*write)(const Sample&, double*);
-  Needs needs = Needs::nothing;
-  bool paper_only = false;
-
-  std::vector<size_t> shape(const Model& model) const {
-    std::vector<size_t> out;
-    for (Axis a : axes) out.push_back(a == Axis::three ? 3 : static_cast<size_t>(model.coordinates()));
-    return out;
-  }
-  size_t size(const Model& model) const {
-    size_t n = 1;
-    for (size_t s : shape(model)) n *= s;
-    return n;
-  }
-  bool available(const Model& model) const { return !paper_only || model.paper().has_value(); }
-};
-
-// Per leg, get(i) of every leg one after the other.
-template <typename Get>
-void per_leg(const Sample& s, double* out, Get get) {
-  for (int i = 0; i < s.model.legs(); ++i) {
-    const auto value = get(i);
-    put(out, value);
-    out += value.size();
-  }
-}
-
-template <typename Get>
-void per_leg_scalar(const Sample& s, double* out, Get get) {
-  for (int i = 0; i < s.model.legs(); ++i) out[i] = get(i);
-}
-
-// The index in leg i's chain of its Hooke joint's first joint: the cross.
-int cross(const Model& model, int i) { return model.leg(i).kind == LegKind::ups ? 0 : 1; }
-// The Hooke joint's reaction: on the body after the cross, by the cross.
-int hooke_reaction(const Model& model, int i) { return cross(model, i) + 1; }
-
-const PassiveChain& chain(const Sample& s) { return s.data.chain; }
-int last(const Sample& s) { return s.model.coordinates() - 1; }
-
-using S = const Sample&;
-using A = Axis;
-constexpr auto L = Axis::leg, K = Axis::coordinate, X = Axis::three;
-
-const std::vector<Output>& outputs() {
-  static const std::vector<Output> table = {
-      {"lambda_D", {}, "m", "passive leg's stroke, z - l1 - l6 (eq. 8)",
-       [](S s, double* o) { *o = s.data.q(0) - s.model.home()(0); }, Needs::nothing, true},
-      {"stroke", {L}, "m", "actuator stroke: UPS |A4 - A1| - closed length (eq. 9-10); PUS the slider's travel",
-       [](S s, double* o) { put(o, s.data.stroke); }},
-      {"stroke_rate", {L}, "m/s", "stroke rate (v32)", [](S s, double* o) { put(o, s.data.stroke_rate); }},
-      {"stroke_accel", {L}, "m/s^2", "stroke acceleration (gamma32)",
-       [](S s, double* o) { put(o, s.data.stroke_accel); }},
-      {"phi10", {L}, "rad", "the Hooke joint's first angle, about its first axis (zero at home)",
-       [](S s, double* o) { put(o, s.data.phi10); }},
-      {"phi21", {L}, "rad", "the Hooke joint's second angle (zero at home)",
-       [](S s, double* o) { put(o, s.data.phi21); }},
-      {"phi10_rate", {L}, "rad/s", "omega10",
-       [](S s, double* o) { per_leg_scalar(s, o, [&](int i) { return s.data.leg[i].rate(cross(s.model, i)); }); }},
-      {"phi21_rate", {L}, "rad/s", "omega21",
-       [](S s, double* o) { per_leg_scalar(s, o, [&](int i) { return s.data.leg[i].rate(cross(s.model, i) + 1); }); }},
-      {"phi10_accel", {L}, "rad/s^2", "epsilon10",
-       [](S s, double* o) { per_leg_scalar(s, o, [&](int i) { return s.data.leg[i].accel(cross(s.model, i)); }); }},
-      {"phi21_accel", {L}, "rad/s^2", "epsilon21",
-       [](S s, double* o) { per_leg_scalar(s, o, [&](int i) { return s.data.leg[i].accel(cross(s.model, i) + 1); }); }},
-      {"force", {L}, "N",
-       "actuator force by virtual powers (eq. 19-21): UPS along +n on the piston, PUS along +axis on the slider",
-       [](S s, double* o) { put(o, s.data.force); }},
-      {"power", {L}, "W", "actuator power f * stroke_rate (p32 = f32 v32)", [](S s, double* o) { put(o, s.data.power); }},
-      {"jacobian", {L, K}, "m/m, m/rad", "stroke rates = jacobian @ qd",
-       [](S s, double* o) { put(o, s.data.jacobian); }},
-      {"generalized_force", {K}, "N, N m", "the bodies' inertia and weight in the coordinates: M(q) qdd + h(q, qd)",
-       [](S s, double* o) { put(o, s.data.generalized_force); }},
-      {"platform_position", {X}, "m", "G, the platform's origin", [](S s, double* o) { put(o, s.data.platform_position); }},
-      {"chain_joint", {K, X}, "m", "each chain joint's moved body's reference point (the paper's D1, G, G)",
-       [](S s, double* o) {
-         for (int j = 0; j < s.model.coordinates(); ++j) put(o + 3 * j, chain(s).origin[j]);
-       }},
-      {"chain_axis", {K, X}, "-", "each chain joint's unit axis",
-       [](S s, double* o) {
-         for (int j = 0; j < s.model.coordinates(); ++j) put(o + 3 * j, chain(s).axis[j]);
-       }},
-      {"platform_rotation", {X, X}, "-", "R, platform to base axes (the paper's a^T)",
-       [](S s, double* o) { put(o, s.data.platform_rotation); }},
-      {"platform_velocity", {X}, "m/s", "velocity of G",
-       [](S s, double* o) {
-         put(o, point_velocity(chain(s), last(s), s.data.platform_position - chain(s).origin[last(s)]));
-       }},
-      {"platform_acceleration", {X}, "m/s^2", "acceleration of G",
-       [](S s, double* o) {
-         put(o, point_acceleration(chain(s), last(s), s.data.platform_position - chain(s).origin[last(s)]));
-       }},
-      {"platform_omega", {X}, "rad/s", "platform's angular velocity",
-       [](S s, double* o) { put(o, chain(s).omega[last(s)]); }},
-      {"platform_epsilon", {X}, "rad/s^2", "platform's angular acceleration",
-       [](S s, double* o) { put(o, chain(s).epsilon[last(s)]); }},
-
-      // Joint positions, velocities and accelerations per leg (leg, xyz).
-      {"base_joint", {L, X}, "m", "the Hooke joint's centre: UPS A1; PUS on the slider",
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.hooke_centre[i]; }); }},
-      {"piston_joint", {L, X}, "m", "the actuated body's reference point: UPS A3, the piston's lower end; PUS the Hooke centre",
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg[i].origin[s.model.leg(i).actuated_joint]; }); }},
-      {"ball_joint", {L, X}, "m", "A4, centre of the ball joint",
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.ball_joint[i]; }); }},
-      {"leg_axis", {L, X}, "-", "unit leg (rod) axis n, from the Hooke centre to A4",
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg_axis[i]; }); }},
-      {"piston_joint_velocity", {L, X}, "m/s", "velocity of piston_joint",
-       [](S s, double* o) {
-         per_leg(s, o, [&](int i) { return s.data.leg[i].velocity[s.model.leg(i).actuated_joint]; });
-       }},
-      {"piston_joint_acceleration", {L, X}, "m/s^2", "acceleration of piston_joint",
-       [](S s, double* o) {
-         per_leg(s, o, [&](int i) { return s.data.leg[i].acceleration[s.model.leg(i).actuated_joint]; });
-       }},
-      {"ball_joint_velocity", {L, X}, "m/s", "velocity of A4",
-       [](S s, double* o) {
-         per_leg(s, o, [&](int i) {
-           return point_velocity(chain(s), last(s), s.data.ball_joint[i] - chain(s).origin[last(s)]);
-         });
-       }},
-      {"ball_joint_acceleration", {L, X}, "m/s^2", "acceleration of A4",
-       [](S s, double* o) {
-         per_leg(s, o, [&](int i) {
-           return point_acceleration(chain(s), last(s), s.data.ball_joint[i] - chain(s).origin[last(s)]);
-         });
-       }},
-      {"cross_omega", {L, X}, "rad/s", "angular velocity of the Hooke joint's cross",
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg[i].omega[cross(s.model, i)]; }); }},
-      {"cross_epsilon", {L, X}, "rad/s^2", "angular acceleration of the cross",
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg[i].epsilon[cross(s.model, i)]; }); }},
-      {"leg_omega", {L, X}, "rad/s", "angular velocity of the cylinder and piston (PUS: the rod)",
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg[i].omega[2]; }); }},
-      {"leg_epsilon", {L, X}, "rad/s^2", "angular acceleration of the cylinder and piston (PUS: the rod)",
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg[i].epsilon[2]; }); }},
-      {"cross_rotation", {L, X, X}, "-", "orientation of the cross, Rot(u, phi10)",
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.cross_rotation[i]; }); }},
-      {"leg_rotation", {L, X, X}, "-", "orientation of the cylinder and piston (PUS: the rod), Rot(u, phi10) Rot(w0, phi21)",
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg_rotation[i]; }); }},
-      // Virtual velocities, eq. (16): [actuator j, ...] for a unit rate of actuator j alone.
-      {"virtual_rates", {L, L, X}, "per m/s", "eq. (16): [actuator, leg, joint] the leg joints' rates",
-       [](S s, double* o) {
-         const int n = s.model.legs();
-         for (int j = 0; j < n; ++j)
-           for (int i = 0; i < n; ++i)
-             for (int m = 0; m < kLegBodies; ++m) *o++ = s.data.virtual_rates[i](m, j);
-       },
-       Needs::virtual_rates},
-      {"virtual_coordinate_rates", {L, K}, "per m/s", "eq. (16): [actuator, coordinate] the coordinates' rates",
-       [](S s, double* o) { put(o, s.data.jacobian_inverse.transpose()); }},
-      // Diagnostics: closeness to singularities and the angles joint limits bound.
-      {"jacobian_cond", {}, "-", "the singularity measure of the Jacobian (docs/method.md)",
-       [](S s, double* o) { *o = s.data.jacobian_condition; }},
-      {"leg_cond", {L}, "-", "the singularity measure of each leg's eq. (14) matrix (Hooke-joint system)",
-       [](S s, double* o) { put(o, s.data.leg_condition); }},
-      {"hooke_angle", {L}, "rad", "tilt of the leg axis n from its home axis n0",
-       [](S s, double* o) { put(o, s.diagnostics.hooke_angle); }, Needs::diagnostics},
-      {"ball_angle", {L}, "rad", "angle between the leg axis n and the ball joint's axis (default the platform normal)",
-       [](S s, double* o) { put(o, s.diagnostics.ball_angle); }, Needs::diagnostics},
-      {"platform_tilt", {}, "rad", "angle between the platform normal and z0",
-       [](S s, double* o) { *o = s.diagnostics.platform_tilt; }, Needs::diagnostics},
-      {"kinetic_energy", {}, "J", "kinetic energy of the whole mechanism",
-       [](S s, double* o) { *o = kinetic_energy(s.data); }},
-      {"potential_energy", {}, "J", "potential energy, sum of m g z_com",
-       [](S s, double* o) { *o = potential_energy(s.model, s.data); }},
-      {"mechanical_power", {}, "W", "d/dt (kinetic + potential); equals the sum of the powers",
-       [](S s, double* o) { *o = mechanical_power(s.model, s.data); }},
-
-      // Reactions of the Newton-Euler method, base axes; each is what the
-      // first-named body applies to the second.
-      {"ball_force", {L, X}, "N", "on the platform by the leg, at A4",
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.reactions.ball_force[i]; }); }, Needs::reactions},
-      {"prismatic_force", {L, X}, "N",
-       "at the actuated prismatic joint: UPS on the piston by the cylinder, PUS on the slider by the base; along "
-       "its axis the actuator force",
-       [](S s, double* o) {
-         per_leg(s, o, [&](int i) { return s.reactions.leg_joint_force[i][s.model.leg(i).actuated_joint]; });
-       },
-       Needs::reactions},
-      {"prismatic_moment", {L, X}, "N m", "the same joint's moment, about piston_joint",
-       [](S s, double* o) {
-         per_leg(s, o, [&](int i) { return s.reactions.leg_joint_moment[i][s.model.leg(i).actuated_joint]; });
-       },
-       Needs::reactions},
-      {"hooke_force", {L, X}, "N", "through the Hooke joint: on the cylinder (PUS: the rod) by the base (PUS: the slider)",
-       [](S s, double* o) {
-         per_leg(s, o, [&](int i) { return s.reactions.leg_joint_force[i][hooke_reaction(s.model, i)]; });
-       },
-       Needs::reactions},
-      {"hooke_moment", {L, X}, "N m", "the same, about the Hooke centre; none along either Hooke axis",
-       [](S s, double* o) {
-         per_leg(s, o, [&](int i) { return s.reactions.leg_joint_moment[i][hooke_reaction(s.model, i)]; });
-       },
-       Needs::reactions},
-      {"chain_force", {K, X}, "N", "at each chain joint: on the body it moves by the one before (the base first)",
-       [](S s, double* o) {
-         for (int j = 0; j < s.model.coordinates(); ++j) put(o + 3 * j, s.reactions.chain_joint_force[j]);
-       },
-       Needs::reactions},
-      {"chain_moment", {K, X}, "N m", "the same, about the moved body's reference point; none along a revolute axis",
-       [](S s, double* o) {
-         for (int j = 0; j < s.model.coordinates(); ++j) put(o + 3 * j, s.reactions.chain_joint_moment[j]);
-       },
-       Needs::reactions},
-      {"passive_prismatic_force", {X}, "N", "on link 1 by the base; horizontal (none along z)",
-       [](S s, double* o) { put(o, s.reactions.chain_joint_force[0]); }, Needs::reactions, true},
-      {"passive_prismatic_moment", {X}, "N m", "on link 1 by the base, about D1",
-       [](S s, double* o) { put(o, s.reactions.chain_joint_moment[0]); }, Needs::reactions, true},
-      {"platform_hooke_force", {X}, "N", "on the platform by link 1, at G",
-       [](S s, double* o) { put(o, s.reactions.chain_joint_force[2]); }, Needs::reactions, true},
-      {"platform_hooke_moment", {X}, "N m", "on the platform by link 1, about G; none along x0 nor the platform's y",
-       [](S s, double* o) { put(o, s.reactions.chain_joint_moment[2]); }, Needs::reactions, true},
-      {"newton_euler_force", {L}, "N", "the actuator forces by Newton-Euler: prismatic_force along the actuated axis",
-       [](S s, double* o) { put(o, s.reactions.actuator_force); }, Needs::reactions},
-      {"newton_euler_residual", {}, "N, N m", "largest residual of every body's Newton-Euler equations",
-       [](S s, double* o) { *o = newton_euler_residual(s.model, s.data, s.reactions); }, Needs::reactions},
-  };
-  return table;
-}
-
-const Output* find_output(const std::string& name) {
-  for (const Output& o : outputs()) {
-    if (name == o.name) return &o;
-  }
-  return nullptr;
-}
-
-bool newton_method(const std::string& method) {
-  if (method != "virtual_powers" && method != "newton_euler") {
-    throw std::invalid_argument("method must be 'virtual_powers' or 'newton_euler', got '" + method + "'");
-  }
-  return method == "newton_euler";
-}
-
-// What a batch computes for each sample beyond the inverse model.
-struct Work {
-  bool reactions = false;
-  bool diagnostics = false;
-  bool virtual_rates = false;
-  bool check = true;              // a singular sample fails
-  const Limits* limits = nullptr;  // checked at every sample
-};
-
-// The whole inverse model of one sample, as the outputs read it.
-Status evaluate_sample(const Model& model, Data& data, Diagnostics& diag, Reactions& reactions, VectorRef q,
-                       VectorRef qd, VectorRef qdd, const Work& work) {
-  Status status = evaluate(model, data, q, qd, qdd);
-  if (status != Status::ok && !(is_singular(status) && !work.check)) return status;
-  if (work.reactions) {
-    if (status == Status::ok) {
-      status = newton_euler(model, data, reactions);
-    } else {  // a singular sample kept: no reaction is defined there
-      reactions = Reactions();
-      for (auto* forces : {&reactions.ball_force, &reactions.chain_joint_force, &reactions.chain_joint_moment}) {
-        for (Vec3& f : *forces) f.setConstant(NAN);
-      }
-      for (auto* joints : {&reactions.leg_joint_force, &reactions.leg_joint_moment}) {
-        for (auto& leg : *joints)
-          for (Vec3& f : leg) f.setConstant(NAN);
-      }
-      reactions.actuator_force.setConstant(model.legs(), NAN);
-    }
-  }
-  if (work.virtual_rates) virtual_velocities(model, data);
-  if (work.diagnostics || work.limits) diagnostics(model, data, diag);
-  return status;
-}
-
 std::string leg_name(const Model& model, int leg) { return leg >= 0 ? model.leg(leg).name : std::string(); }
-
-bool all_finite(const double* values, size_t count) {
-  bool finite = true;
-  for (size_t i = 0; i < count; ++i) finite &= std::abs(values[i]) <= std::numeric_limits<double>::max();
-  return finite;
-}
 
 // The core checks its forces and powers; an output that overflowed elsewhere
 // (a Newton-Euler residual, an energy) fails the sample too.
 std::string not_finite(const char* name) { return std::string(name) + " not finite (inputs or parameters too large)"; }
 
-struct Failure {
-  size_t index = SIZE_MAX;
-  int leg = -1;
-  Status status = Status::ok;
-  double measure = std::numeric_limits<double>::quiet_NaN();  // of a singular sample
-};
-
-// One output array of the batch: where sample s's values go, and the first
-// sample whose values were not all finite.
-struct Column {
-  const Output* output;
-  size_t size;
-  double* data;
-  size_t first_not_finite = SIZE_MAX;
-};
-
-// What one thread's share of a batch found.
-struct Share {
-  std::vector<Column> columns;
-  Failure failure;
-  LimitReport limits;
-};
-
-// Evaluates samples [begin, end) into the output columns (this thread's
-// share); stops at the first failure. `violated`: a flag per sample when
-// limits are checked.
-bool evaluate_range(const Model& model, const Samples& q, const Samples& qd, const Samples& qdd, size_t begin,
-                    size_t end, const Work& work, bool* violated, Share& share) {
-  Data data(model);
-  Diagnostics diag;
-  Reactions reactions;
-  LimitValues values;
-  const Sample sample{model, data, diag, reactions};
-  for (size_t s = begin; s < end; ++s) {
-    const Status status = evaluate_sample(model, data, diag, reactions, row(q, s), row(qd, s), row(qdd, s), work);
-    const bool singular_kept = is_singular(status) && !work.check;
-    if (status != Status::ok && !singular_kept) {
-      if (s < share.failure.index) {
-        share.failure = {s, data.failed_leg, status, is_singular(status) ? singularity(model, data).measure : NAN};
-      }
-      return false;
-    }
-    if (work.limits) {
-      limit_values(model, *work.limits, data, diag, !singular_kept, values);
-      share.limits.add(static_cast<long>(s), values);
-      violated[s] = values.violated;
-    }
-    for (Column& c : share.columns) {
-      double* out = c.data + s * c.size;
-      c.output->write(sample, out);
-      if (!singular_kept && c.first_not_finite == SIZE_MAX && !all_finite(out, c.size)) c.first_not_finite = s;
-    }
-  }
-  return true;
-}
-
-std::vector<const Output*> wanted_outputs(const Model& model, bool newton,
-                                          const std::optional<std::vector<std::string>>& names,
-                                          const std::string& method) {
-  std::vector<const Output*> wanted;
-  if (names) {
-    for (const std::string& name : *names) {
-      const Output* found = find_output(name);
-      if (!found || !found->available(model) || (found->needs == Needs::reactions && !newton)) {
-        throw std::invalid_argument("outputs: unknown output '" + name + "' for method '" + method +
-                                    (found && !found->available(model) ? "' and this robot" : "'"));
-      }
-    }
-  }
-  for (const Output& o : outputs()) {
-    if (!o.available(model)) continue;
-    const bool asked = names ? std::find(names->begin(), names->end(), o.name) != names->end()
-                             : newton || o.needs != Needs::reactions;
-    if (asked) wanted.push_back(&o);
-  }
-  return wanted;
+// (index, leg, status, reason, measure) of a failure, as Python reads it.
+nb::tuple failure_tuple(const Model& model, size_t index, int leg, Status status, double measure) {
+  return nb::make_tuple(index, leg_name(model, leg), std::string(status_name(status)), std::string(describe(status)),
+                        std::isnan(measure) ? nb::none() : nb::cast(measure));
 }
 
 // Evaluates every sample, split over `threads` threads (0: all cores), into
@@ -427,23 +57,17 @@ nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd,
   bindings::require_samples("q", q, k);
   bindings::require_samples("qd", qd, k, n);
   bindings::require_samples("qdd", qdd, k, n);
-  const bool newton = newton_method(method);
+  const Method chosen = method_named(method);
   if (limits) validate(*limits);
-  Work work;
-  work.check = check;
-  work.limits = limits ? &*limits : nullptr;
-  std::vector<Column> columns;
+  std::vector<BatchColumn> columns;
   nb::dict result;
-  for (const Output* o : wanted_outputs(model, newton, names, method)) {
-    work.reactions |= o->needs == Needs::reactions;
-    work.diagnostics |= o->needs == Needs::diagnostics;
-    work.virtual_rates |= o->needs == Needs::virtual_rates;
+  for (const Output* o : select_outputs(model, chosen, names ? &*names : nullptr)) {
     std::vector<size_t> shape{n};
     const std::vector<size_t> axes = o->shape(model);
     shape.insert(shape.end(), axes.begin(), axes.end());
     const bindings::OutputArray<double> output(shape);
     result[o->name] = output.array;
-    columns.push_back({o, o->size(model), output.data});
+    columns.push_back({o, output.data, o->size(model)});
   }
   bool* violated = nullptr;
   if (limits) {
@@ -453,34 +77,34 @@ nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd,
   }
 
   const unsigned count = bindings::thread_count(n, threads);
-  std::vector<Share> shares(count, Share{columns, Failure{}, LimitReport{}});
+  const BatchOptions options{check, limits ? &*limits : nullptr};
+  std::vector<Batch> batches;
+  batches.reserve(count);
+  for (unsigned t = 0; t < count; ++t) batches.emplace_back(model, columns, options);
   parallel_for(n, count, [&](unsigned thread, size_t begin, size_t end) {
-    return evaluate_range(model, q, qd, qdd, begin, end, work, violated, shares[thread]);
+    return batches[thread].run(q.data(), qd.data(), qdd.data(), begin, end, violated);
   });
   // Every chunk before a failing one was evaluated: the first failure is the
   // earliest of the threads' first ones.
-  const auto earliest = std::min_element(shares.begin(), shares.end(), [](const Share& a, const Share& b) {
-    return a.failure.index < b.failure.index;
+  const auto earliest = std::min_element(batches.begin(), batches.end(), [](const Batch& a, const Batch& b) {
+    return a.failure().index < b.failure().index;
   });
   nb::object report = nb::none();
   if (limits) {
     LimitReport merged;
-    for (const Share& share : shares) merged.merge(share.limits);
+    for (const Batch& batch : batches) merged.merge(batch.limit_report());
     report = nb::cast(merged);
   }
-  const Failure& f = earliest->failure;
-  if (f.status != Status::ok) {
-    return nb::make_tuple(result,
-                          nb::make_tuple(f.index, leg_name(model, f.leg), std::string(describe(f.status)),
-                                         std::isnan(f.measure) ? nb::none() : nb::cast(f.measure)),
-                          report);
-  }
+  const SampleFailure& f = earliest->failure();
+  if (f.status != Status::ok) return nb::make_tuple(result, failure_tuple(model, f.index, f.leg, f.status, f.measure), report);
   for (size_t c = 0; c < columns.size(); ++c) {
     size_t first = SIZE_MAX;
-    for (const Share& share : shares) first = std::min(first, share.columns[c].first_not_finite);
+    for (const Batch& batch : batches) first = std::min(first, batch.columns()[c].first_not_finite);
     if (first != SIZE_MAX) {
-      return nb::make_tuple(
-          result, nb::make_tuple(first, std::string(), not_finite(columns[c].output->name), nb::none()), report);
+      return nb::make_tuple(result,
+                            nb::make_tuple(first, std::string(), std::string("non_finite_result"),
+                                           not_finite(columns[c].output->name), nb::none()),
+                            report);
     }
   }
   return nb::make_tuple(result, nb::none(), report);
@@ -503,34 +127,33 @@ class OneSample {
       }
     }
     const Eigen::Map<const Eigen::VectorXd> q(q_in.data(), k), qd(qd_in.data(), k), qdd(qdd_in.data(), k);
-    Data data(model);
-    Diagnostics diag;
-    Reactions reactions;
-    Work work;
-    work.reactions = newton;
-    work.diagnostics = true;
-    work.virtual_rates = true;
-    work.check = check;
-    const Status status = evaluate_sample(model, data, diag, reactions, q, qd, qdd, work);
-    const bool singular_kept = is_singular(status) && !check;
-    if (status != Status::ok && !singular_kept) {
-      const double measure = is_singular(status) ? singularity(model, data).measure : NAN;
-      return nb::make_tuple(nb::none(), nb::make_tuple(leg_name(model, data.failed_leg), std::string(describe(status)),
-                                                       std::isnan(measure) ? nb::none() : nb::cast(measure)));
+    std::vector<BatchColumn> every;
+    for (const Output* o : select_outputs(model, newton ? Method::newton_euler : Method::virtual_powers, nullptr)) {
+      every.push_back({o, nullptr, o->size(model)});
     }
-    auto* one = new OneSample(model, newton && !singular_kept);
+    Batch batch(model, every, BatchOptions{check, nullptr});
+    const Status status = batch.evaluate(q, qd, qdd);
+    if (!batch.kept()) {
+      const SampleFailure& f = batch.failure();
+      return nb::make_tuple(nb::none(), nb::make_tuple(leg_name(model, f.leg), std::string(status_name(status)),
+                                                       std::string(describe(status)),
+                                                       std::isnan(f.measure) ? nb::none() : nb::cast(f.measure)));
+    }
+    const bool singular = status != Status::ok;
+    auto* one = new OneSample(model, newton && !singular);
     nb::object owner = nb::cast(one, nb::rv_policy::take_ownership);
-    const Sample sample{model, data, diag, reactions};
+    const Data& data = batch.data();
     one->values_[0] = 0.0;  // t
-    put(&one->values_[1], data.q);
-    put(&one->values_[1 + k], data.qd);
-    put(&one->values_[1 + 2 * k], data.qdd);
+    Eigen::Map<Eigen::VectorXd>(&one->values_[1], k) = data.q;
+    Eigen::Map<Eigen::VectorXd>(&one->values_[1 + k], k) = data.qd;
+    Eigen::Map<Eigen::VectorXd>(&one->values_[1 + 2 * k], k) = data.qdd;
     for (const Entry& e : one->entries_) {
       if (!e.output) continue;
       double* out = &one->values_[e.offset];
-      e.output->write(sample, out);
-      if (!singular_kept && !all_finite(out, e.size)) {
-        return nb::make_tuple(nb::none(), nb::make_tuple(std::string(), not_finite(e.output->name), nb::none()));
+      batch.write(*e.output, out);
+      if (!singular && !std::all_of(out, out + e.size, [](double x) { return std::isfinite(x); })) {
+        return nb::make_tuple(nb::none(), nb::make_tuple(std::string(), std::string("non_finite_result"),
+                                                         not_finite(e.output->name), nb::none()));
       }
     }
     return nb::make_tuple(owner, nb::none());
@@ -568,7 +191,7 @@ class OneSample {
                 {"qdd", {k}, nullptr, 1 + 2 * k, k}};
     size_t offset = 1 + 3 * k;
     for (const Output& o : outputs()) {
-      if (!o.available(model) || (o.needs == Needs::reactions && !reactions)) continue;
+      if (!o.available(model) || (o.needs == OutputNeeds::reactions && !reactions)) continue;
       entries_.push_back({o.name, o.shape(model), &o, offset, o.size(model)});
       offset += o.size(model);
     }
@@ -597,8 +220,10 @@ nb::dict output_table() {
   nb::dict out;
   for (const Output& o : outputs()) {
     std::vector<std::string> axes;
-    for (Axis a : o.axes) axes.push_back(a == Axis::leg ? "leg" : a == Axis::coordinate ? "coordinate" : "3");
-    const char* needs = o.needs == Needs::reactions ? "reactions" : o.needs == Needs::diagnostics ? "diagnostics" : "";
+    for (OutputAxis a : o.axes) axes.push_back(a == OutputAxis::leg ? "leg" : a == OutputAxis::coordinate ? "coordinate" : "3");
+    const char* needs = o.needs == OutputNeeds::reactions     ? "reactions"
+                        : o.needs == OutputNeeds::diagnostics ? "diagnostics"
+                                                              : "";
     out[o.name] = nb::make_tuple(axes, std::string(o.unit), std::string(o.meaning), std::string(needs), o.paper_only);
   }
   return out;
@@ -613,13 +238,16 @@ void bind_inverse_model(nb::module_& m) {
       .def("__iter__", &OneSample::iter);
   m.def("evaluate_one", &OneSample::evaluate, "model"_a, "q"_a.noconvert(), "qd"_a.noconvert(),
         "qdd"_a.noconvert(), "newton_euler"_a = false, "check"_a = true,
-        "Evaluate one sample (float64 arrays of k values, no conversion); returns (OneSample, None), or (None, (leg, reason, measure)) when "
-        "it fails.");
+        "Evaluate one sample (float64 arrays of k values, no conversion); returns (OneSample, None), or (None, (leg, status, "
+        "reason, measure)) when it fails.");
   m.def("evaluate_batch", &evaluate_batch, "model"_a, "q"_a, "qd"_a, "qdd"_a, "method"_a = "virtual_powers",
         "threads"_a = 0, "outputs"_a = nb::none(), "check"_a = true, "limits"_a = nb::none(),
         "Evaluate N samples over `threads` threads (0: all cores) into the named outputs (None: all); returns "
-        "(dict of arrays with a leading sample axis, failure as (index, leg, reason, measure) or None, "
+        "(dict of arrays with a leading sample axis, failure as (index, leg, status, reason, measure) or None, "
         "LimitReport or None).");
+  std::vector<std::string> methods;
+  for (Method method : kMethods) methods.push_back(method_name(method));
+  m.attr("METHODS") = nb::tuple(nb::cast(methods));
   m.def("output_table", &output_table,
         "Every output: name -> (axes after the sample axis, unit, meaning, what it needs, paper's robot only).");
 }

@@ -8,6 +8,7 @@
 #include <nanobind/nanobind.h>
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
+#include <nanobind/stl/variant.h>
 #include <nanobind/stl/vector.h>
 
 #include "paradyn/paradyn.hpp"
@@ -18,7 +19,6 @@ using namespace paradyn;
 
 namespace {
 
-const char* kind_name(LegKind kind) { return kind == LegKind::ups ? "UPS" : "PUS"; }
 const char* joint_name(JointType type) { return type == JointType::revolute ? "revolute" : "prismatic"; }
 
 template <typename Get>
@@ -100,8 +100,13 @@ void bind_model(nb::module_& m) {
       .def_prop_rw(
           "kind", [](const LegParameters& l) { return std::string(kind_name(l.kind)); },
           [](LegParameters& l, const std::string& name) {
-            if (name != "UPS" && name != "PUS") throw std::invalid_argument("kind: UPS or PUS");
-            l.kind = name == "UPS" ? LegKind::ups : LegKind::pus;
+            const std::optional<LegKind> kind = kind_named(name);
+            if (!kind) {
+              std::string names;
+              for (LegKind k : kLegKinds) names += std::string(names.empty() ? "" : " or ") + kind_name(k);
+              throw std::invalid_argument("kind: " + names);
+            }
+            l.kind = *kind;
           })
       .def_rw("base", &LegParameters::base)
       .def_rw("platform", &LegParameters::platform)
@@ -157,24 +162,41 @@ void bind_model(nb::module_& m) {
       .def_ro("link", &ChainJoint::link, "the moved body alone")
       .def_ro("body", &ChainJoint::body, "the same; the last joint's with the platform");
 
+  nb::class_<UpsLeg>(m, "UpsLeg", "A UPS leg's own parameters, resolved.")
+      .def_ro("closed_length", &UpsLeg::closed_length, "the length at zero stroke (m)")
+      .def_ro("cylinder_length", &UpsLeg::cylinder_length)
+      .def_ro("piston_length", &UpsLeg::piston_length)
+      .def_ro("cylinder", &UpsLeg::cylinder, "com from the base")
+      .def_ro("piston", &UpsLeg::piston, "com from A3, the piston's end inside the cylinder");
+
+  nb::class_<PusLeg>(m, "PusLeg", "A PUS leg's own parameters, resolved.")
+      .def_ro("slider_axis", &PusLeg::slider_axis)
+      .def_ro("rod_length", &PusLeg::rod_length)
+      .def_ro("slider_mass", &PusLeg::slider_mass)
+      .def_ro("rod", &PusLeg::rod, "com from the Hooke centre");
+
   nb::class_<Leg>(m, "Leg", "An actuated leg, resolved.")
       .def_ro("name", &Leg::name)
-      .def_prop_ro("kind", [](const Leg& l) { return std::string(kind_name(l.kind)); })
+      .def_prop_ro("kind", [](const Leg& l) { return std::string(l.layout.kind); })
+      .def_ro("parameters", &Leg::type, "the kind's own parameters: UpsLeg or PusLeg")
+      .def_prop_ro("bodies",
+                   [](const Leg& l) {
+                     nb::list out;
+                     for (const LegBody& b : l.layout.bodies) {
+                       out.append(nb::make_tuple(std::string(b.name), std::string(joint_name(b.joint)),
+                                                 std::string(b.joint_name)));
+                     }
+                     return out;
+                   },
+                   "[(body, joint type, joint)] of the leg's chain, from the base: joint m moves body m")
+      .def_prop_ro("cross", [](const Leg& l) { return l.layout.cross; }, "index of the Hooke joint's cross")
+      .def_prop_ro("actuated", [](const Leg& l) { return l.layout.actuated; }, "index of the actuated joint")
       .def_ro("base", &Leg::base)
       .def_ro("platform", &Leg::platform, "the ball joint from G, platform axes")
       .def_ro("ball_axis", &Leg::ball_axis)
       .def_ro("hooke_axis", &Leg::hooke_axis, "u")
       .def_ro("hooke_second_axis", &Leg::hooke_second_axis, "w0 = unit(n0 x u)")
-      .def_ro("home_axis", &Leg::home_axis, "n0")
-      .def_ro("closed_length", &Leg::closed_length)
-      .def_ro("cylinder_length", &Leg::cylinder_length)
-      .def_ro("piston_length", &Leg::piston_length)
-      .def_ro("cylinder", &Leg::cylinder, "com from the base")
-      .def_ro("piston", &Leg::piston, "com from A3, the piston's end inside the cylinder")
-      .def_ro("slider_axis", &Leg::slider_axis)
-      .def_ro("rod_length", &Leg::rod_length)
-      .def_ro("slider_mass", &Leg::slider_mass)
-      .def_ro("rod", &Leg::rod, "com from the Hooke centre");
+      .def_ro("home_axis", &Leg::home_axis, "n0");
 
   nb::class_<Model>(m, "Model", "A validated member of the family (immutable).")
       .def(nb::init<const Parameters&>(), "parameters"_a,
@@ -210,7 +232,7 @@ void bind_model(nb::module_& m) {
                    "(k, 3): each chain joint's point at home (m)")
       .def_prop_ro("leg_names", [](const Model& model) { return per_leg(model, [](const Leg& l) { return l.name; }); })
       .def_prop_ro("leg_kinds",
-                   [](const Model& model) { return per_leg(model, [](const Leg& l) { return std::string(kind_name(l.kind)); }); })
+                   [](const Model& model) { return per_leg(model, [](const Leg& l) { return std::string(l.layout.kind); }); })
       .def_prop_ro("home", [](const Model& model) { return Eigen::VectorXd(model.home()); }, "q at home (k,)")
       .def_prop_ro("gravity", &Model::gravity)
       .def_prop_ro("platform_origin", &Model::platform_origin, "G at home (m)")
@@ -222,27 +244,6 @@ void bind_model(nb::module_& m) {
       .def_prop_ro("leg_platform",
                    [](const Model& model) { return leg_rows(model, [](const Leg& l) { return l.platform; }); },
                    "(n, 3): each ball joint from G, platform axes")
-      .def_prop_ro("slider_axis",
-                   [](const Model& model) { return leg_rows(model, [](const Leg& l) { return l.slider_axis; }); },
-                   "(n, 3): each PUS leg's slider direction")
-      .def_prop_ro("leg_lengths",
-                   [](const Model& model) {
-                     Eigen::MatrixX2d out(model.legs(), 2);
-                     for (int i = 0; i < model.legs(); ++i) {
-                       const Leg& l = model.leg(i);
-                       out.row(i) = l.kind == LegKind::ups ? Eigen::RowVector2d(l.cylinder_length, l.piston_length)
-                                                            : Eigen::RowVector2d(0.0, l.rod_length);
-                     }
-                     return out;
-                   },
-                   "(n, 2): UPS (cylinder, piston) lengths; PUS (0, rod length) (m)")
-      .def_prop_ro("closed_length",
-                   [](const Model& model) {
-                     Eigen::VectorXd out(model.legs());
-                     for (int i = 0; i < model.legs(); ++i) out(i) = model.leg(i).closed_length;
-                     return out;
-                   },
-                   "(n,): each UPS leg's length at zero stroke (0 for a PUS leg) (m)")
       .def("joint", [](const Model& model, int j) { return model.joint(checked_index(j, model.coordinates())); },
            "j"_a, nb::rv_policy::reference_internal, "The chain's joint j (0-based), resolved.")
       .def("leg", [](const Model& model, int i) { return model.leg(checked_index(i, model.legs())); }, "i"_a,
@@ -251,6 +252,17 @@ void bind_model(nb::module_& m) {
                    "The platform alone, about G in base axes at home.")
       .def_prop_ro("paper", [](const Model& model) { return model.paper(); },
                    "The paper's robot's own parameters and geometry, or None for another member.");
+
+  // The core's rules and defaults, which the Python schema states and does not repeat.
+  m.attr("MAX_COORDINATES") = kMaxCoordinates;
+  m.def("is_identifier", &is_identifier, "name"_a,
+        "Whether name can name a coordinate or a leg: letters, digits and underscores, not starting with a digit.");
+  m.attr("SINGULARITY_CONDITION") = Mechanism().singularity_condition;
+  m.def("validate_singularity_condition", &validate_singularity_condition, "value"_a,
+        "Raises ValueError unless value can be limits.singularity_condition (above 1).");
+  std::vector<std::string> kinds;
+  for (LegKind kind : kLegKinds) kinds.push_back(kind_name(kind));
+  m.attr("LEG_KINDS") = nb::tuple(nb::cast(kinds));
 
   nb::class_<Limits>(m, "Limits", "Joint limits; an infinite bound is not checked.")
       .def(nb::init<>())

@@ -61,6 +61,7 @@ function(paradyn_add_core_library target)
     src/accelerations.cpp
     src/inverse_dynamics.cpp
     src/evaluate.cpp
+    src/batch.cpp
     src/energy.cpp
     src/mass_matrix.cpp
     src/forward_dynamics.cpp
@@ -83,7 +84,7 @@ function(paradyn_add_core_library target)
   target_compile_features(${target} PUBLIC cxx_std_17)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror=switch)
   endif()
   paradyn_scalar_code(${target})
 endfunction()
@@ -154,6 +155,7 @@ if(PARADYN_BUILD_TESTS)
     tests/test_workspace.cpp
     tests/test_allocation.cpp
     tests/test_threads.cpp
+    tests/test_batch.cpp
   )
   find_package(Threads REQUIRED)
   target_link_libraries(paradyn_tests PRIVATE paradyn GTest::gtest_main Threads::Threads)

@@ -5,6 +5,7 @@ figures or the command line."""
 
 import ast
 import pathlib
+import re
 
 import pytest
 
@@ -130,3 +131,27 @@ def test_the_model_does_not_import_io_viz_or_the_cli(name):
     above = {target: line for target, line in imports(module, MODULES[module], top_level_only=True).items()
              if target.startswith(UPPER_LAYERS)}
     assert above == {}
+
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+LEG_KIND_FILES = ("core/src/legs", "core/include/paradyn/legs.hpp", "core/include/paradyn/mechanism.hpp")
+"""Where the C++ chooses by a leg's kind: each kind's kernels, its types, the list of kinds."""
+
+
+def test_the_core_chooses_a_leg_kind_in_its_dispatch_files_only():
+    # A branch on the kind compares it (== LegKind::ups, case LegKind::pus)
+    # or asks the variant which one it holds; everywhere else a stage reaches
+    # the kind's kernel through legs::visit, which fails to compile for a
+    # kind without one.
+    branch = re.compile(r"[=!]=\s*LegKind::|case\s+LegKind::|get_if<\s*\w+Leg\s*>|get<\s*\w+Leg\s*>"
+                        r"|holds_alternative|\.index\(\)\s*[=!]=")
+    found = []
+    for folder in ("core/src", "core/include", "bindings"):
+        for path in sorted((ROOT / folder).rglob("*.[ch]pp")):
+            relative = path.relative_to(ROOT).as_posix()
+            if relative.startswith(LEG_KIND_FILES):
+                continue
+            for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+                if branch.search(line.split("//")[0]):
+                    found.append(f"{relative}:{number}: {line.strip()}")
+    assert not found, "a leg-kind branch outside the dispatch files:\n" + "\n".join(found)

@@ -32,7 +32,7 @@ Status accelerations_k(const Model& model, Data& data, VectorRef qdd) {
     const Vec3 ball = point_acceleration(chain, K - 1, data.ball_joint[i] - chain.origin[K - 1]);
     const Vec3 missing = ball - point_acceleration(c, kLegBodies - 1, tip(data, i));
     chain_add_accelerations<kLegBodies>(c, data.leg_system_inverse[i] * missing);
-    fixed<K, 1>(data.stroke_accel)(i) = c.accel(model.leg(i).actuated_joint);
+    fixed<K, 1>(data.stroke_accel)(i) = c.accel(model.leg(i).layout.actuated);
   }
   return Status::ok;
 }

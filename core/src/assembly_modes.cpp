@@ -6,6 +6,7 @@
 
 #include "interval.hpp"
 #include "leg_conditions.hpp"
+#include "legs/dispatch.hpp"
 #include "mode_order.hpp"
 #include "paradyn/algorithms.hpp"
 #include "paradyn/forward_kinematics.hpp"
@@ -280,13 +281,14 @@ double largest_alignment(const Model& model, int j, int l) {
 double assembly_reach(const Model& model, VectorRef strokes, bool& proven) {
   const int k = model.coordinates();
   const Vec3& o = model.platform_origin();
-  double legs = std::numeric_limits<double>::infinity();
+  double leg_reach = std::numeric_limits<double>::infinity();
   for (int i = 0; i < k; ++i) {
     const Leg& leg = model.leg(i);
-    const bool ups = leg.kind == LegKind::ups;
-    const Vec3 centre = ups ? leg.base : Vec3(leg.base + strokes(i) * leg.slider_axis);
-    const double radius = ups ? leg.closed_length + strokes(i) : leg.rod_length;
-    legs = std::min(legs, (centre - o).norm() + radius + leg.platform.norm());
+    const auto sphere = legs::visit(leg, [&](const auto& kind) {
+      return legs::stroke_sphere<double>(kind, leg, strokes(i), [](double x) { return x; });
+    });
+    const Vec3 centre(sphere.centre[0], sphere.centre[1], sphere.centre[2]);
+    leg_reach = std::min(leg_reach, (centre - o).norm() + sphere.radius + leg.platform.norm());
   }
   double turns = 0.0;  // sum of 2 dist(o, axis) over the revolute joints
   double gram = std::numeric_limits<double>::infinity();  // Gershgorin's bound on the eigenvalues
@@ -308,7 +310,7 @@ double assembly_reach(const Model& model, VectorRef strokes, bool& proven) {
   }
   proven = gram > 1e-12;
   if (!prismatic) return 0.0;
-  const double reach = proven ? (legs + turns) / std::sqrt(gram) : legs + turns;
+  const double reach = proven ? (leg_reach + turns) / std::sqrt(gram) : leg_reach + turns;
   return reach * (1.0 + 1e-9) + 1e-12 * model.characteristic_length();
 }
 

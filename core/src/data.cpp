@@ -1,5 +1,7 @@
 #include "paradyn/data.hpp"
 
+#include "legs/dispatch.hpp"
+
 namespace paradyn {
 
 const char* describe(Status status) {
@@ -19,6 +21,25 @@ const char* describe(Status status) {
     case Status::singular_slider: return "slider singular (rod perpendicular to its slider)";
   }
   return "unknown status";
+}
+
+const char* status_name(Status status) {
+  switch (status) {
+    case Status::ok: return "ok";
+    case Status::non_finite_input: return "non_finite_input";
+    case Status::degenerate_leg: return "degenerate_leg";
+    case Status::singular_hooke_joint: return "singular_hooke_joint";
+    case Status::singular_jacobian: return "singular_jacobian";
+    case Status::non_finite_result: return "non_finite_result";
+    case Status::invalid_stroke: return "invalid_stroke";
+    case Status::no_convergence: return "no_convergence";
+    case Status::unreachable_leg: return "unreachable_leg";
+    case Status::wrong_size: return "wrong_size";
+    case Status::singular_mass_matrix: return "singular_mass_matrix";
+    case Status::outside_stroke: return "outside_stroke";
+    case Status::singular_slider: return "singular_slider";
+  }
+  return "unknown";
 }
 
 Data::Data(const Model& model) : coordinates(model.coordinates()) {
@@ -42,27 +63,13 @@ Data::Data(const Model& model) : coordinates(model.coordinates()) {
     chain.rotational[j] = !joint.body.inertia.isZero(0.0);
     chain.com_at_origin[j] = joint.body.com.isZero(0.0);
   }
-  constexpr auto R = JointType::revolute;
-  constexpr auto P = JointType::prismatic;
-  const auto has_inertia = [](const AxialBody& b) { return b.inertia_transverse != 0.0 || b.inertia_axial != 0.0; };
   for (int i = 0; i < kMaxLegs; ++i) {
-    const bool ups = i >= k || model.leg(i).kind == LegKind::ups;
-    LegChain& c = leg[i];
-    if (ups) {  // cross, cylinder (both at the Hooke centre), piston (from A3)
-      const Leg none;
-      const Leg& l = i < k ? model.leg(i) : none;
-      c.joint_type = {R, R, P};
-      c.at_previous_origin = {false, true, false};
-      c.massive = {false, l.cylinder.mass != 0.0, l.piston.mass != 0.0};
-      c.rotational = {false, has_inertia(l.cylinder), has_inertia(l.piston)};
-      c.com_at_origin = {true, l.cylinder.com == 0.0, l.piston.com == 0.0};
-    } else {  // slider, cross, rod: all at the Hooke centre
+    if (i < k) {
       const Leg& l = model.leg(i);
-      c.joint_type = {P, R, R};
-      c.at_previous_origin = {false, true, true};
-      c.massive = {l.slider_mass != 0.0, false, l.rod.mass != 0.0};
-      c.rotational = {false, false, has_inertia(l.rod)};
-      c.com_at_origin = {true, true, l.rod.com == 0.0};
+      LegChain& c = leg[i];
+      for (int m = 0; m < kLegBodies; ++m) c.joint_type[m] = l.layout.bodies[m].joint;
+      c.at_previous_origin = l.layout.at_previous_origin;
+      legs::visit(l, [&](const auto& kind) { legs::zero_terms(kind, c); });
     }
     for (Vec3* v : {&platform_arm[i], &ball_joint[i], &hooke_centre[i], &leg_axis[i]}) v->setZero();
     cross_rotation[i].setIdentity();

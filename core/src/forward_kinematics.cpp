@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "legs/dispatch.hpp"
 #include "paradyn/algorithms.hpp"
 
 namespace paradyn {
@@ -23,8 +24,8 @@ double wrap_angle(double angle) {
 bool valid_strokes(const Model& model, VectorRef strokes) {
   if (strokes.size() != model.legs() || !strokes.allFinite()) return false;
   for (int i = 0; i < model.legs(); ++i) {
-    const Leg& leg = model.leg(i);
-    if (leg.kind == LegKind::ups && !(strokes(i) + leg.closed_length > 0.0)) return false;
+    const bool valid = legs::visit(model.leg(i), [&](const auto& kind) { return legs::valid_stroke(kind, strokes(i)); });
+    if (!valid) return false;
   }
   return true;
 }

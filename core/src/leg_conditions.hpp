@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "interval.hpp"
+#include "legs/dispatch.hpp"
 #include "paradyn/model.hpp"
 
 namespace paradyn::legs {
@@ -222,13 +223,11 @@ Problem<K> problem(const Model& model, const VecX& strokes) {
     const Leg& leg = model.leg(i);
     LegCondition& out = p.leg[i];
     out.ball_home = add(point(origin), point(leg.platform));
-    if (leg.kind == LegKind::ups) {
-      out.centre = point(leg.base);
-      out.radius_squared = interval::sqr(point(leg.closed_length) + point(strokes(i)));
-    } else {
-      out.centre = add(point(leg.base), scale(point(leg.slider_axis), point(strokes(i))));
-      out.radius_squared = interval::sqr(point(leg.rod_length));
-    }
+    const auto sphere = visit(leg, [&](const auto& kind) {
+      return stroke_sphere<Interval>(kind, leg, strokes(i), [](double x) { return point(x); });
+    });
+    out.centre = sphere.centre;
+    out.radius_squared = interval::sqr(sphere.radius);
   }
   return p;
 }

@@ -1,10 +1,10 @@
 #include "paradyn/model.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 
 #include "paradyn/algorithms.hpp"
+#include "legs/dispatch.hpp"
 #include "validation.hpp"
 
 namespace paradyn {
@@ -17,13 +17,8 @@ using validation::require_positive;
 using validation::text;
 using validation::unit_vector;
 
-// Names become column names and keys: letters, digits and underscores, not
-// starting with a digit.
 void require_identifier(const std::string& key, const std::string& name) {
-  const bool valid = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
-                     std::all_of(name.begin(), name.end(),
-                                 [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-  if (!valid) reject(key, "must be a name of letters, digits and underscores, not starting with a digit (got '" + name + "')");
+  if (!is_identifier(name)) reject(key, "must be a name of letters, digits and underscores, not starting with a digit (got '" + name + "')");
 }
 
 // "chain.alpha1" or "chain[2]": how errors name an entry.
@@ -40,19 +35,6 @@ void require_unique_names(const char* table, const Entries& entries) {
       if (entries[j].name == entries[i].name) reject(key, "is named twice: names must be unique");
     }
   }
-}
-
-// An axisymmetric body's properties, defaults resolved: com at half its
-// length, the transverse inertia of a slender rod.
-AxialBody axial_body(const std::string& key, const AxialBodyParameters& p, double length) {
-  require_non_negative(key + ".mass", p.mass);
-  AxialBody body{p.mass, p.com.value_or(length / 2.0), p.inertia_transverse.value_or(p.mass * length * length / 12.0),
-                 p.inertia_axial};
-  require_finite(key + ".com" + (p.com ? "" : " (default: length / 2)"), body.com);
-  validation::require_axial_inertia(
-      key, key + ".inertia_transverse" + (p.inertia_transverse ? "" : " (default slender rod from mass and length)"),
-      body.inertia_transverse, body.inertia_axial);
-  return body;
 }
 
 ChainJoint chain_joint(const ChainJointParameters& p, const std::string& key, const Vec3& previous_point) {
@@ -94,7 +76,6 @@ Body with_platform(const Body& last, const Vec3& reference, const PlatformParame
 Leg leg_model(const LegParameters& p, const std::string& key, const Vec3& platform_origin) {
   Leg leg;
   leg.name = p.name;
-  leg.kind = p.kind;
   require_finite(key + ".base", p.base);
   require_finite(key + ".platform", p.platform);
   leg.base = p.base;
@@ -117,38 +98,40 @@ Leg leg_model(const LegParameters& p, const std::string& key, const Vec3& platfo
   leg.cos_beta = std::cos(beta);
   leg.sin_beta = std::sin(beta);
 
-  if (p.kind == LegKind::ups) {
-    if (p.axis) reject(key + ".axis", "is for PUS legs (a UPS leg's actuator lies along the leg)");
-    leg.actuated_joint = 2;
-    leg.closed_length = p.closed_length.value_or(home_length);
-    require_positive(key + ".closed_length", leg.closed_length);
-    leg.cylinder_length = p.cylinder.length.value_or(leg.closed_length);
-    leg.piston_length = p.piston.length.value_or(leg.closed_length);
-    require_positive(key + ".cylinder.length", leg.cylinder_length);
-    require_positive(key + ".piston.length", leg.piston_length);
-    leg.cylinder = axial_body(key + ".cylinder", p.cylinder, leg.cylinder_length);
-    // Given from the ball joint; the chain measures it from A3.
-    leg.piston = axial_body(key + ".piston", p.piston, leg.piston_length);
-    leg.piston.com = leg.piston_length - leg.piston.com;
-  } else {
-    if (!p.axis) reject(key + ".axis", "is required for a PUS leg (the slider's direction)");
-    if (p.closed_length) reject(key + ".closed_length", "is for UPS legs (a PUS leg's rod has a constant length)");
-    leg.actuated_joint = 0;
-    leg.slider_axis = unit_vector(key + ".axis", *p.axis);
-    leg.rod_length = home_length;
-    const double along = leg.slider_axis.dot(leg.home_axis);
-    if (!(std::abs(along) > 1e-9)) {
-      reject(key, "has its rod perpendicular to its slider at home: the slider cannot move the platform there");
-    }
-    leg.branch = along > 0.0 ? 1.0 : -1.0;
-    require_non_negative(key + ".slider.mass", p.slider_mass);
-    leg.slider_mass = p.slider_mass;
-    leg.rod = axial_body(key + ".rod", p.rod, leg.rod_length);
-  }
+  std::visit(
+      [&](const auto& kind) {
+        leg.type = legs::resolve(kind, p, key, home_length, leg.home_axis);
+        leg.layout = legs::layout(kind);
+      },
+      legs::type_of(p.kind));
   return leg;
 }
 
 }  // namespace
+
+bool is_identifier(const std::string& name) {
+  const auto ascii = [](char c, bool digit) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || (digit && c >= '0' && c <= '9');
+  };
+  return !name.empty() && ascii(name[0], false) &&
+         std::all_of(name.begin(), name.end(), [&](char c) { return ascii(c, true); });
+}
+
+void validate_singularity_condition(double value) {
+  require_finite("limits.singularity_condition", value);
+  if (!(value > 1.0)) reject("limits.singularity_condition", "must exceed 1", value);
+}
+
+const char* kind_name(LegKind kind) {
+  return std::visit([](const auto& type) { return legs::layout(type).kind; }, legs::type_of(kind));
+}
+
+std::optional<LegKind> kind_named(const std::string& name) {
+  for (LegKind kind : kLegKinds) {
+    if (name == kind_name(kind)) return kind;
+  }
+  return std::nullopt;
+}
 
 Model::Model(const Parameters& parameters) : Model(paper_robot(parameters)) {}
 
@@ -159,8 +142,7 @@ Model::Model(const Mechanism& mechanism) : Model(mechanism, std::nullopt) {}
 Model::Model(const Mechanism& m, std::optional<PaperRobot> paper) : mechanism_(m), paper_(std::move(paper)) {
   require_finite("gravity", m.gravity);
   gravity_ = m.gravity;
-  require_finite("limits.singularity_condition", m.singularity_condition);
-  if (!(m.singularity_condition > 1.0)) reject("limits.singularity_condition", "must exceed 1", m.singularity_condition);
+  validate_singularity_condition(m.singularity_condition);
   singularity_condition_ = m.singularity_condition;
 
   const size_t k = m.chain.size();

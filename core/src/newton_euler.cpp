@@ -63,7 +63,7 @@ Status newton_euler_k(const Model& model, const Data& data, Reactions& out) {
     const LegChain& c = data.leg[i];
     outer_wrenches(c, kLegBodies, gravity, leg_outer[i]);
     for (int m = 0; m < kLegBodies; ++m) {
-      if (m == model.leg(i).actuated_joint) continue;
+      if (m == model.leg(i).layout.actuated) continue;
       a.template block<1, 3>(row, 3 * i) = data.leg_system[i].col(m).transpose();
       b(row++) = -c.axis[m].dot(free_part(c, m, leg_outer[i][m]));
     }
@@ -89,7 +89,7 @@ Status newton_euler_k(const Model& model, const Data& data, Reactions& out) {
       out.leg_joint_force[i][m] = leg_outer[i][m].force + B;
       out.leg_joint_moment[i][m] = leg_outer[i][m].moment + (data.ball_joint[i] - c.origin[m]).cross(B);
     }
-    const int actuated = model.leg(i).actuated_joint;
+    const int actuated = model.leg(i).layout.actuated;
     out.actuator_force(i) = c.axis[actuated].dot(out.leg_joint_force[i][actuated]);
   }
   for (int j = 0; j < K; ++j) {

@@ -2,6 +2,7 @@
 #include <limits>
 
 #include "fast_atan2.hpp"
+#include "legs/dispatch.hpp"
 #include "paradyn/algorithms.hpp"
 
 namespace paradyn {
@@ -22,18 +23,6 @@ inline void rotation(const Vec3& axis, double c, double s, Mat3& r) {
   r(1, 2) = cos1_axis(1) * axis(2) - sin_axis(0);
   r(2, 1) = cos1_axis(1) * axis(2) + sin_axis(0);
   r.diagonal() = cos1_axis.cwiseProduct(axis).array() + c;
-}
-
-// Axisymmetric body about axis n: I_t 1 + (I_a - I_t) n n^T, symmetric.
-inline void axial_inertia(const AxialBody& body, const Vec3& n, Mat3& inertia) {
-  const double t = body.inertia_transverse;
-  const Vec3 dn = (body.inertia_axial - t) * n;
-  inertia(0, 0) = dn(0) * n(0) + t;
-  inertia(1, 1) = dn(1) * n(1) + t;
-  inertia(2, 2) = dn(2) * n(2) + t;
-  inertia(0, 1) = inertia(1, 0) = dn(0) * n(1);
-  inertia(0, 2) = inertia(2, 0) = dn(0) * n(2);
-  inertia(1, 2) = inertia(2, 1) = dn(1) * n(2);
 }
 
 // eq. (6)-(8) generalised: the passive chain's pose by the product of
@@ -72,35 +61,16 @@ void place_chain(const Model& model, Data& data, const Eigen::Matrix<double, K, 
 }
 
 // eq. (9)-(10): leg i's loop closes on the platform's ball joint, which
-// gives the leg's axis n and its stroke: for a UPS leg from its length, for
-// a PUS leg from where the rod of constant length meets the slider's line.
+// gives, by its kind, the leg's axis n and its stroke.
 Status close_leg_loop(const Model& model, Data& data, int i) {
   const Leg& leg = model.leg(i);
   data.platform_arm[i].noalias() = data.platform_rotation * leg.platform;
   data.ball_joint[i] = data.platform_position + data.platform_arm[i];
-  const Vec3 d = data.ball_joint[i] - leg.base;
-  if (leg.kind == LegKind::ups) {
-    const double length = d.norm();
-    if (!(length > kDegenerateLength * model.characteristic_length())) return Status::degenerate_leg;
-    data.hooke_centre[i] = leg.base;
-    data.leg_axis[i] = d / length;
-    data.stroke(i) = length - leg.closed_length;  // lambda32
-    return Status::ok;
-  }
-  // |d - lambda s| = l: lambda = s.d - branch sqrt((s.d)^2 - |d|^2 + l^2), the
-  // root that is zero at home.
-  const Vec3& s = leg.slider_axis;
-  const double along = s.dot(d);
-  const double discriminant = along * along - (d.squaredNorm() - leg.rod_length * leg.rod_length);
-  if (!(discriminant >= 0.0)) return Status::unreachable_leg;
-  const double stroke = along - leg.branch * std::sqrt(discriminant);
-  data.stroke(i) = stroke;
-  data.hooke_centre[i] = leg.base + stroke * s;
-  const Vec3 rod = data.ball_joint[i] - data.hooke_centre[i];
-  const double length = rod.norm();
-  if (!(length > kDegenerateLength * model.characteristic_length())) return Status::degenerate_leg;
-  data.leg_axis[i] = rod / length;
-  return Status::ok;
+  const double degenerate = kDegenerateLength * model.characteristic_length();
+  return legs::visit(leg, [&](const auto& kind) {
+    return legs::close_loop(kind, leg, degenerate, data.ball_joint[i], data.hooke_centre[i], data.leg_axis[i],
+                            data.stroke(i));
+  });
 }
 
 // The Hooke joint's angles and the leg's bodies, from its axis n.
@@ -118,7 +88,15 @@ Status place_leg(const Model& model, Data& data, int i) {
   const double sin_psi = std::sqrt(n_w * n_w + n_v * n_v);  // |n| = 1: no overflow
   data.hooke_sine(i) = sin_psi;
   if (!(sin_psi > 0.0)) {
-    data.leg_condition(i) = std::numeric_limits<double>::infinity();
+    // The angles and the cross's second axis are undefined; the bodies'
+    // points and mass properties, axisymmetric about n, are not.
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    data.phi10(i) = data.phi21(i) = nan;
+    data.cross_rotation[i].setConstant(nan);
+    data.leg_rotation[i].setConstant(nan);
+    legs::visit(leg, [&](const auto& kind) {
+      legs::place_bodies(kind, leg, data.hooke_centre[i], data.ball_joint[i], n, Vec3::Constant(nan), data.leg[i]);
+    });
     return Status::singular_hooke_joint;
   }
   data.phi10(i) = detail::fast_atan2(-n_w, n_v);
@@ -135,38 +113,9 @@ Status place_leg(const Model& model, Data& data, int i) {
   data.leg_rotation[i].noalias() = data.cross_rotation[i] * phi21_rotation;
   const Vec3 second = cos_phi10 * w0 + sin_phi10 * leg.hooke_normal;  // Rot(u, phi10) w0; u x w0 = v
 
-  LegChain& c = data.leg[i];
-  const Vec3& H = data.hooke_centre[i];
-  if (leg.kind == LegKind::ups) {
-    c.origin[0] = c.origin[1] = H;
-    c.origin[2] = data.ball_joint[i] - leg.piston_length * n;  // A3
-    c.axis[0] = u;
-    c.axis[1] = second;
-    c.axis[2] = n;
-    c.mass[0] = 0.0;
-    c.mass[1] = leg.cylinder.mass;
-    c.mass[2] = leg.piston.mass;
-    c.com[0].setZero();
-    c.com[1] = leg.cylinder.com * n;
-    c.com[2] = leg.piston.com * n;
-    c.inertia[0].setZero();
-    axial_inertia(leg.cylinder, n, c.inertia[1]);
-    axial_inertia(leg.piston, n, c.inertia[2]);
-  } else {
-    c.origin[0] = c.origin[1] = c.origin[2] = H;
-    c.axis[0] = leg.slider_axis;
-    c.axis[1] = u;
-    c.axis[2] = second;
-    c.mass[0] = leg.slider_mass;
-    c.mass[1] = 0.0;
-    c.mass[2] = leg.rod.mass;
-    c.com[0].setZero();
-    c.com[1].setZero();
-    c.com[2] = leg.rod.com * n;
-    c.inertia[0].setZero();
-    c.inertia[1].setZero();
-    axial_inertia(leg.rod, n, c.inertia[2]);
-  }
+  legs::visit(leg, [&](const auto& kind) {
+    legs::place_bodies(kind, leg, data.hooke_centre[i], data.ball_joint[i], n, second, data.leg[i]);
+  });
   return Status::ok;
 }
 
@@ -189,6 +138,13 @@ Status positions_k(const Model& model, Data& data, VectorRef q) {
   for (int i = 0; i < K; ++i) {
     if (status[i] != Status::ok) {
       data.failed_leg = i;
+      if (is_singular(status[i])) {
+        // The singularity measures: infinite for the leg, not computed for
+        // the others and the Jacobian (velocities() would).
+        data.leg_condition.setConstant(std::numeric_limits<double>::quiet_NaN());
+        data.leg_condition(i) = std::numeric_limits<double>::infinity();
+        data.jacobian_condition = std::numeric_limits<double>::quiet_NaN();
+      }
       return status[i];
     }
   }

@@ -2,6 +2,7 @@
 
 #include "condition.hpp"
 #include "inverse.hpp"
+#include "legs/dispatch.hpp"
 #include "paradyn/algorithms.hpp"
 
 namespace paradyn {
@@ -49,7 +50,7 @@ Status velocities_k(const Model& model, Data& data, VectorRef qd) {
     // The leg's joint rates make its tip move with the ball joint; the
     // stroke rate's row of them is the leg's row of J.
     const Mat3& system_inverse = data.leg_system_inverse[i];
-    const int actuated = model.leg(i).actuated_joint;
+    const int actuated = model.leg(i).layout.actuated;
     data.leg[i].rate = system_inverse * (ball_map * rates);
     jacobian.row(i) = system_inverse.row(actuated) * ball_map;
     fixed<K, 1>(data.stroke_rate)(i) = data.leg[i].rate(actuated);
@@ -60,20 +61,11 @@ Status velocities_k(const Model& model, Data& data, VectorRef qd) {
   fixed<K, K>(data.jacobian_inverse) = jacobian_inverse;
 
   // The singularity measure: J with its revolute columns over L_c, and each
-  // leg's eq. (14) matrix with its revolute columns over the distance from
-  // its joint to the ball joint (the leg's or rod's length).
+  // leg's eq. (14) matrix by its kind.
   data.jacobian_condition = detail::scaled_condition(jacobian, jacobian_inverse, fixed<K, 1>(model.column_scale()));
   for (int i = 0; i < K; ++i) {
-    const Leg& leg = model.leg(i);
-    if (leg.kind == LegKind::ups) {
-      // [u x n, w x n, n] has the singular values (sin psi, 1, 1).
-      const double s = data.hooke_sine(i);
-      data.leg_condition(i) = detail::isotropic_but_one_condition(s);
-    } else {
-      const double length = leg.rod_length;
-      const Vec3 leg_scale(1.0, 1.0 / length, 1.0 / length);  // the slider, the cross, the rod
-      data.leg_condition(i) = detail::scaled_condition(data.leg_system[i], data.leg_system_inverse[i], leg_scale);
-    }
+    data.leg_condition(i) =
+        legs::visit(model.leg(i), [&](const auto& kind) { return legs::leg_condition(kind, data, i); });
   }
   const Singularity verdict = singularity(model, data);
   data.failed_leg = verdict.leg;
@@ -82,26 +74,21 @@ Status velocities_k(const Model& model, Data& data, VectorRef qd) {
 
 }  // namespace
 
-// Which of a singular leg's two joints is at fault. A UPS leg's eq. (14)
-// matrix is singular only when its axis lies along the Hooke joint's first
-// axis (sin psi = 0); a PUS leg's also when its rod turns perpendicular to
-// the slider (s . n = 0): the nearer of the two to zero.
 namespace {
+// Which of a singular leg's joints is at fault, by its kind.
 Status singular_leg(const Model& model, const Data& data, int i) {
-  const Leg& leg = model.leg(i);
-  if (leg.kind == LegKind::pus && std::abs(leg.slider_axis.dot(data.leg_axis[i])) < data.hooke_sine(i)) {
-    return Status::singular_slider;
-  }
-  return Status::singular_hooke_joint;
+  return legs::visit(model.leg(i), [&](const auto& kind) { return legs::singular_status(kind, data, i); });
 }
 }  // namespace
 
+// A measure is never NaN once computed (an overflow is infinite): NaN is
+// one that positions() did not get to.
 Singularity singularity(const Model& model, const Data& data) {
   const double limit = model.singularity_condition();
   for (int i = 0; i < model.legs(); ++i) {
-    if (!(data.leg_condition(i) <= limit)) return {singular_leg(model, data, i), i, data.leg_condition(i)};
+    if (data.leg_condition(i) > limit) return {singular_leg(model, data, i), i, data.leg_condition(i)};
   }
-  if (!(data.jacobian_condition <= limit)) return {Status::singular_jacobian, -1, data.jacobian_condition};
+  if (data.jacobian_condition > limit) return {Status::singular_jacobian, -1, data.jacobian_condition};
   return {Status::ok, -1, data.jacobian_condition};
 }
 

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <new>
 #include <vector>
 
@@ -110,6 +111,30 @@ TEST(Allocation, CountersSeeTheHeap) {
             }),
             2);
 #endif
+}
+
+// The batch over every output, regular samples and one exactly on a Hooke
+// joint's singularity kept with its NaN.
+TEST(Allocation, NoneInTheBatchPerSample) {
+  const Model model(testing::one_leg_on_z(Vec3(1.0, 0.0, 0.0), Vec3(0.5, 0.0, 0.0), Vec3::UnitX()));
+  const size_t n = 1000;
+  std::vector<double> q(n), qd(n, 0.1), qdd(n, 0.2);
+  for (size_t s = 0; s < n; ++s) q[s] = s % 10 == 0 ? 0.0 : 1.0 + 0.1 * std::sin(0.01 * s);
+  std::vector<std::vector<double>> values;
+  std::vector<BatchColumn> columns;
+  for (const Output* o : select_outputs(model, Method::newton_euler, nullptr)) {
+    values.emplace_back(n * o->size(model));
+    columns.push_back({o, values.back().data(), o->size(model)});
+  }
+  Limits limits;
+  limits.stroke_max = 0.01;
+  const std::unique_ptr<bool[]> violated(new bool[n]());
+  Batch batch(model, columns, BatchOptions{false, &limits});
+  bool done = false;
+  const long calls = heap_calls_during(
+      [&] { done = batch.run(q.data(), qd.data(), qdd.data(), 0, n, violated.get()); });
+  EXPECT_TRUE(done);
+  EXPECT_EQ(calls, 0);
 }
 
 TEST(Allocation, NoneInTheLoopOfEveryKind) {

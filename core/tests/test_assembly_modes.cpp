@@ -117,7 +117,7 @@ TEST(AssemblyModes, DenseScanOfNewtonStartsFindsNothingMissed) {
     const Vec3 strokes = strokes_at(model, Vec3(random.pose(model)));
     const AssemblyModes modes = solve(model, strokes);
     ASSERT_TRUE(modes.exhausted);
-    const double home_length = model.leg(0).closed_length;
+    const double home_length = std::get<UpsLeg>(model.leg(0).type).closed_length;
     const double z_range = model.paper()->platform_radius + home_length + strokes.minCoeff();
     const double pi = std::acos(-1.0);
     NewtonOptions options;
@@ -164,7 +164,7 @@ TEST(AssemblyModes, UnreachableAndInvalidStrokes) {
   EXPECT_EQ(modes.count, 0);
   EXPECT_TRUE(modes.exhausted);
   // Legs too short to reach the platform from the base joints at all.
-  const double l35 = model.leg(0).closed_length;
+  const double l35 = std::get<UpsLeg>(model.leg(0).type).closed_length;
   ASSERT_EQ(assembly_modes(model, data, Vec3::Constant(0.1 - l35), modes), Status::ok);
   EXPECT_EQ(modes.count, 0);
   EXPECT_TRUE(modes.exhausted);
@@ -188,23 +188,7 @@ TEST(AssemblyModes, SingularStrokesListTheSingularPoseUncertified) {
 
 // A member with one coordinate: z along z0, one UPS leg from (0.7, 0, 0) to
 // the ball joint (0.2, 0, z): the leg's length L gives z = +-sqrt(L^2 - 0.5^2).
-Mechanism slider_on_one_leg() {
-  Mechanism m;
-  m.platform.origin = Vec3(0.0, 0.0, 1.0);
-  ChainJointParameters z;
-  z.name = "z";
-  z.joint = JointType::prismatic;
-  z.axis = Vec3::UnitZ();
-  z.home = 1.0;
-  m.chain = {z};
-  LegParameters leg;
-  leg.name = "A";
-  leg.base = Vec3(0.7, 0.0, 0.0);
-  leg.platform = Vec3(0.2, 0.0, 0.0);
-  leg.hooke_axis = Vec3::UnitY();
-  m.legs = {leg};
-  return m;
-}
+Mechanism slider_on_one_leg() { return testing::one_leg_on_z(Vec3(0.7, 0.0, 0.0), Vec3(0.2, 0.0, 0.0), Vec3::UnitY()); }
 
 // Two coordinates, z along z0 then alpha about x through G, and two UPS legs
 // in the y-z plane.

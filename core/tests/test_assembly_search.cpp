@@ -33,9 +33,10 @@ double leg_error(const Model& model, const VecX& q, const VecX& strokes) {
   double worst = 0.0;
   for (int i = 0; i < model.legs(); ++i) {
     const Leg& leg = model.leg(i);
-    const bool ups = leg.kind == LegKind::ups;
-    const Vec3 centre = ups ? leg.base : Vec3(leg.base + strokes(i) * leg.slider_axis);
-    const double length = ups ? leg.closed_length + strokes(i) : leg.rod_length;
+    const auto* ups = std::get_if<UpsLeg>(&leg.type);
+    const auto* pus = std::get_if<PusLeg>(&leg.type);
+    const Vec3 centre = ups ? leg.base : Vec3(leg.base + strokes(i) * pus->slider_axis);
+    const double length = ups ? ups->closed_length + strokes(i) : pus->rod_length;
     worst = std::max(worst, std::abs((data.ball_joint[i] - centre).norm() - length));
   }
   return worst;
@@ -136,7 +137,7 @@ TEST(AssemblySearch, BadStrokes) {
   VecX strokes = VecX::Zero(6);
   strokes(2) = NAN;
   EXPECT_EQ(assembly_search(model, data, strokes, found), Status::invalid_stroke);
-  strokes(2) = -model.leg(2).closed_length;
+  strokes(2) = -std::get<UpsLeg>(model.leg(2).type).closed_length;
   EXPECT_EQ(assembly_search(model, data, strokes, found), Status::invalid_stroke);
 }
 

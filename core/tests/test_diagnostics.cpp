@@ -48,7 +48,7 @@ TEST(Diagnostics, MeasureIsTheNormalisedFrobeniusConditionNumber) {
       EXPECT_GE(data.jacobian_condition, 1.0);
       for (int i = 0; i < model.legs(); ++i) {
         const Leg& leg = model.leg(i);
-        if (leg.kind != LegKind::ups) continue;
+        if (!std::holds_alternative<UpsLeg>(leg.type)) continue;
         // [u x n, w x n, n] has singular values (sin psi, 1, 1), sin psi = |n x u|.
         const double s = data.leg_axis[i].cross(leg.hooke_axis).norm();
         EXPECT_NEAR(data.leg_condition(i), std::sqrt((2.0 + s * s) * (2.0 + 1.0 / (s * s))) / 3.0, 1e-12);

@@ -79,7 +79,7 @@ TEST(VirtualVelocities, UnitRateOfOneActuatorOnly) {
     virtual_velocities(model, data);
     for (int j = 0; j < model.legs(); ++j) {
       for (int i = 0; i < model.legs(); ++i) {
-        const int actuated = model.leg(i).actuated_joint;
+        const int actuated = model.leg(i).layout.actuated;
         EXPECT_NEAR(data.virtual_rates[i](actuated, j), i == j ? 1.0 : 0.0, 1e-12) << kind_name(kind);
       }
     }

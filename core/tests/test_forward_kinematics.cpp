@@ -86,7 +86,7 @@ TEST(ForwardKinematics, AnglesComeBackInTheirDomain) {
 TEST(ForwardKinematics, SaysWhatHappened) {
   const Model model;
   Data data(model);
-  const double closed = model.leg(0).closed_length;
+  const double closed = std::get<UpsLeg>(model.leg(0).type).closed_length;
   EXPECT_EQ(forward_kinematics(model, data, Vec3(NAN, 0.0, 0.0), model.home()).status, Status::invalid_stroke);
   EXPECT_EQ(forward_kinematics(model, data, Vec3(0.0, -closed, 0.0), model.home()).status, Status::invalid_stroke);
   EXPECT_EQ(forward_kinematics(model, data, Vec3(0.0, 0.0, 0.0), Vec3(INFINITY, 0, 0)).status,

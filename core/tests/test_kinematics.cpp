@@ -47,7 +47,8 @@ TEST(Positions, EveryKindAtHome) {
     EXPECT_NEAR((data.platform_position - model.platform_origin()).norm(), 0.0, 1e-15);
     for (int i = 0; i < model.legs(); ++i) {
       const Leg& leg = model.leg(i);
-      const double stroke = leg.kind == LegKind::ups ? (data.ball_joint[i] - leg.base).norm() - leg.closed_length : 0.0;
+      const auto* ups = std::get_if<UpsLeg>(&leg.type);
+      const double stroke = ups ? (data.ball_joint[i] - leg.base).norm() - ups->closed_length : 0.0;
       EXPECT_NEAR(data.stroke(i), stroke, 1e-14) << kind_name(kind) << " leg " << leg.name;
       EXPECT_NEAR(data.phi10(i), 0.0, 1e-14);
       EXPECT_NEAR(data.phi21(i), 0.0, 1e-14);
@@ -91,15 +92,16 @@ TEST(Positions, LoopsCloseAndHookeAnglesRebuildTheAxis) {
         const LegChain& c = data.leg[i];
         const Vec3 ball = pose * (model.platform_origin() + leg.platform);
         EXPECT_NEAR((data.ball_joint[i] - ball).norm(), 0.0, 1e-14);
-        if (leg.kind == LegKind::ups) {
+        if (const auto* ups = std::get_if<UpsLeg>(&leg.type)) {
           // The piston's tip is the ball joint; the stroke, the length less the closed length.
-          EXPECT_NEAR((c.origin[2] + leg.piston_length * data.leg_axis[i] - ball).norm(), 0.0, 1e-14);
-          EXPECT_NEAR(data.stroke(i), (ball - leg.base).norm() - leg.closed_length, 1e-14);
+          EXPECT_NEAR((c.origin[2] + ups->piston_length * data.leg_axis[i] - ball).norm(), 0.0, 1e-14);
+          EXPECT_NEAR(data.stroke(i), (ball - leg.base).norm() - ups->closed_length, 1e-14);
         } else {
           // The rod, of constant length, from the slider's Hooke centre to the ball joint.
-          const Vec3 hooke = leg.base + data.stroke(i) * leg.slider_axis;
-          EXPECT_NEAR((ball - hooke).norm(), leg.rod_length, 1e-14);
-          EXPECT_GT(leg.branch * (ball - hooke).dot(leg.slider_axis), 0.0);  // the home branch
+          const PusLeg& pus = std::get<PusLeg>(leg.type);
+          const Vec3 hooke = leg.base + data.stroke(i) * pus.slider_axis;
+          EXPECT_NEAR((ball - hooke).norm(), pus.rod_length, 1e-14);
+          EXPECT_GT(pus.branch * (ball - hooke).dot(pus.slider_axis), 0.0);  // the home branch
         }
         // n = Rot(u, phi10) Rot(w0, phi21) n0, and the cross's second axis is
         // perpendicular to the first and to the leg.
@@ -107,7 +109,7 @@ TEST(Positions, LoopsCloseAndHookeAnglesRebuildTheAxis) {
                               Eigen::AngleAxisd(data.phi21(i), leg.hooke_second_axis)).toRotationMatrix();
         EXPECT_NEAR((rebuilt * leg.home_axis - data.leg_axis[i]).norm(), 0.0, 1e-14);
         EXPECT_NEAR((data.leg_rotation[i] - rebuilt).norm(), 0.0, 1e-14);
-        const Vec3& second = leg.kind == LegKind::ups ? c.axis[1] : c.axis[2];
+        const Vec3& second = std::holds_alternative<UpsLeg>(leg.type) ? c.axis[1] : c.axis[2];
         EXPECT_NEAR(second.dot(leg.hooke_axis), 0.0, 1e-15);
         EXPECT_NEAR(second.dot(data.leg_axis[i]), 0.0, 1e-15);
       }
@@ -159,7 +161,7 @@ TEST(Velocities, AgreeWithFiniteDifferencesOfPositions) {
       for (int i = 0; i < model.legs(); ++i) {
         const LegChain& c = now.leg[i];
         const Leg& leg = model.leg(i);
-        const int hooke = leg.kind == LegKind::ups ? 0 : 1;  // the first Hooke joint in the leg's chain
+        const int hooke = std::holds_alternative<UpsLeg>(leg.type) ? 0 : 1;  // the first Hooke joint in the leg's chain
         EXPECT_NEAR(c.rate(hooke), rate(before.phi10(i), after.phi10(i)), kFiniteDifferenceTolerance);
         EXPECT_NEAR(c.rate(hooke + 1), rate(before.phi21(i), after.phi21(i)), kFiniteDifferenceTolerance);
         EXPECT_NEAR(now.stroke_rate(i), rate(before.stroke(i), after.stroke(i)), kFiniteDifferenceTolerance);

@@ -34,8 +34,8 @@ TEST(Model, PaperExampleDerivedGeometry) {
   EXPECT_NEAR(paper.base_radius, 1.5 * std::cos(std::acos(-1.0) / 6.0) + 0.75 / std::sqrt(3.0), 1e-15);
   EXPECT_NEAR(paper.base_radius, 1.7321, 5e-5);
   EXPECT_DOUBLE_EQ(*paper.parameters.cylinder_com, 0.6);
-  EXPECT_DOUBLE_EQ(model.leg(0).cylinder.inertia_transverse, 2.5 * 1.2 * 1.2 / 12.0);
-  EXPECT_DOUBLE_EQ(model.leg(0).piston.com, 0.625);  // from A3
+  EXPECT_DOUBLE_EQ(std::get<UpsLeg>(model.leg(0).type).cylinder.inertia_transverse, 2.5 * 1.2 * 1.2 / 12.0);
+  EXPECT_DOUBLE_EQ(std::get<UpsLeg>(model.leg(0).type).piston.com, 0.625);  // from A3
   EXPECT_DOUBLE_EQ((*paper.parameters.platform_inertia)(2, 2), 5.0 * 0.75 * 0.75 / 12.0);
   EXPECT_DOUBLE_EQ((*paper.parameters.platform_inertia)(0, 0), 5.0 * 0.75 * 0.75 / 24.0);
   EXPECT_DOUBLE_EQ(model.characteristic_length(), paper.platform_radius);
@@ -50,8 +50,8 @@ TEST(Model, DerivedDefaultsFollowTheGivenValues) {
   p.cylinder_mass = 3.0;
   p.platform_edge = 1.0;
   const Model model(p);
-  EXPECT_DOUBLE_EQ(model.leg(0).cylinder.com, 1.0);
-  EXPECT_DOUBLE_EQ(model.leg(0).cylinder.inertia_transverse, 1.0);
+  EXPECT_DOUBLE_EQ(std::get<UpsLeg>(model.leg(0).type).cylinder.com, 1.0);
+  EXPECT_DOUBLE_EQ(std::get<UpsLeg>(model.leg(0).type).cylinder.inertia_transverse, 1.0);
   EXPECT_NEAR(model.paper()->base_radius, std::sqrt(1.5 * 1.5 - 0.75 * 0.75) + 1.0 / std::sqrt(3.0), 1e-15);
 }
 

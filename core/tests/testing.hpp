@@ -29,6 +29,26 @@ inline std::string kind_name(Kind kind) {
   return "";
 }
 
+// A member with one coordinate, z along z0 (1 at home, G = (0, 0, z)), and
+// one massless UPS leg from `base` to its ball joint `platform` from G.
+inline Mechanism one_leg_on_z(const Vec3& base, const Vec3& platform, const Vec3& hooke_axis) {
+  Mechanism m;
+  m.platform.origin = Vec3(0.0, 0.0, 1.0);
+  ChainJointParameters z;
+  z.name = "z";
+  z.joint = JointType::prismatic;
+  z.axis = Vec3::UnitZ();
+  z.home = 1.0;
+  m.chain = {z};
+  LegParameters leg;
+  leg.name = "A";
+  leg.base = base;
+  leg.platform = platform;
+  leg.hooke_axis = hooke_axis;
+  m.legs = {leg};
+  return m;
+}
+
 class Random {
  public:
   explicit Random(unsigned seed) : engine_(seed) {}

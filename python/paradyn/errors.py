@@ -49,3 +49,24 @@ class LimitError(ParadynError, ValueError):
     sample's time, the leg, the joint, the value and the limit, e.g.
     ``t = 1.2 s (sample 120), leg B: stroke 0.352 m above limits.stroke_max = 0.3 m``.
     """
+
+
+def from_status(status, message: str) -> PoseError:
+    """The error for a pose the core could not evaluate, by its status.
+
+    Parameters
+    ----------
+    status : int or str
+        The core's status: its code (the batches' ``status`` arrays) or its
+        name (``"singular_jacobian"``, as a failure names it).
+    message : str
+        The error's one line.
+
+    Returns
+    -------
+    SingularityError for a singular pose, PoseError for any other.
+    """
+    from . import _core  # the core, when an error is made: errors.py is imported by everything
+
+    code = _core.STATUS_CODES[status] if isinstance(status, str) else int(status)
+    return (SingularityError if code in _core.SINGULAR_STATUSES else PoseError)(message)

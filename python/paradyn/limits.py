@@ -79,7 +79,7 @@ class Limits:
     ball_angle_max: float | None = None
     platform_tilt_max: float | None = None
     on_limit: str = "error"
-    singularity_condition: float = 1e8
+    singularity_condition: float = _core.SINGULARITY_CONDITION
 
     def __post_init__(self):
         if self.on_limit not in ("error", "warn"):
@@ -88,8 +88,7 @@ class Limits:
             value = getattr(self, f.name)
             if f.name != "on_limit" and value is not None and not (isinstance(value, float) and math.isfinite(value)):
                 raise ValueError(f"limits.{f.name}: expected a finite number, got {value!r}")
-        if not self.singularity_condition > 1:
-            raise ValueError(f"limits.singularity_condition must exceed 1 (got {self.singularity_condition!r})")
+        _core.validate_singularity_condition(self.singularity_condition)
         self.core().validate()
 
     def core(self) -> _core.Limits:

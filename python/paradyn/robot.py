@@ -18,7 +18,7 @@ import numpy as np
 
 from . import _core
 from .arrays import check_finite, real_array, thread_count
-from .errors import ConfigError, MotionError, PoseError, SingularityError
+from .errors import ConfigError, MotionError, from_status
 from .mechanism import Mechanism
 from .motion import Motion
 from .schema import PAPER_ROBOT
@@ -48,7 +48,7 @@ REACTIONS: dict[str, tuple[str, str, str]] = _output_descriptions(reactions=True
 first-named body applies to the second, in base axes, moments about the point
 named."""
 
-METHODS = ("virtual_powers", "newton_euler")
+METHODS = _core.METHODS
 
 
 class Results(Mapping):
@@ -313,8 +313,8 @@ class Robot:
         arrays, failure, report = _core.evaluate_batch(self._model, q, qd, qdd, method, threads, outputs,
                                                        bool(check), core_limits)
         if failure is not None:
-            index, leg, reason, measure = failure
-            raise self._failure(f"t = {t[index]:.6g} s (sample {index})", leg, reason, measure)
+            index, leg, status, reason, measure = failure
+            raise self._failure(f"t = {t[index]:.6g} s (sample {index})", leg, status, reason, measure)
         return Results({"t": t, "q": q, "qd": qd, "qdd": qdd, **arrays}, coordinates=self._coordinates,
                        legs=self._legs, limit_report=report)
 
@@ -334,8 +334,8 @@ class Robot:
                        for name, value in (("q", q), ("qd", qd), ("qdd", qdd)))
             sample, failure = _core.evaluate_one(self._model, *vectors, newton, bool(check))
         if failure is not None:
-            leg, reason, measure = failure
-            raise self._failure("t = 0 s (sample 0)", leg, reason, measure)
+            leg, status, reason, measure = failure
+            raise self._failure("t = 0 s (sample 0)", leg, status, reason, measure)
         return Results(sample, coordinates=self._coordinates, legs=self._legs)
 
     def mass_matrix(self, q, *, threads=None) -> np.ndarray:
@@ -376,7 +376,7 @@ class Robot:
             if status in _core.SINGULAR_STATUSES and force is None:
                 pass  # M and h are defined at a singular pose; the forces are not
             else:
-                raise (SingularityError if "singular" in reason else PoseError)(f"sample {s}: {reason}")
+                raise from_status(status, f"sample {s}: {reason}")
         return out
 
     def simulate(self, t, force=None, *, q0=None, qd0=None, integrator="rk4", sensor=None, limits=None,
@@ -422,13 +422,13 @@ class Robot:
         return simulate(self, t, force, q0=q0, qd0=qd0, integrator=integrator, sensor=sensor, limits=limits,
                         on_stop=on_stop, threads=threads)
 
-    def _failure(self, where, leg, reason, measure):
-        """The error of a failing sample: SingularityError when it has a measure."""
+    def _failure(self, where, leg, status, reason, measure):
+        """The error of a failing sample, by its status; a singular one names its measure."""
         where += f", leg {leg}" if leg else ""
-        if measure is None:
-            return PoseError(f"{where}: {reason}")
-        return SingularityError(f"{where}: {reason}: singularity measure {measure:.3g} above "
-                                f"limits.singularity_condition {self._model.singularity_condition:.3g}")
+        if measure is not None:
+            reason += (f": singularity measure {measure:.3g} above "
+                       f"limits.singularity_condition {self._model.singularity_condition:.3g}")
+        return from_status(status, f"{where}: {reason}")
 
     def run(self, motion: Motion, *, method="virtual_powers", threads=None, outputs=None, check=True,
             limits=None) -> Results:

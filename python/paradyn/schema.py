@@ -24,9 +24,10 @@ inline table. SI units, angles in radians. The keys, by form and table:
 
 import dataclasses
 import math
-import re
 import textwrap
 from dataclasses import dataclass
+
+from . import _core
 
 COORDINATES = ("z", "alpha1", "alpha2")
 """The paper's robot's coordinates ``q``: the height of G (m), the passive
@@ -35,17 +36,14 @@ leg's Hooke joint angles (rad)."""
 LEGS = ("A", "B", "C")
 """The paper's robot's active legs (actuators), in the order of every axis of length 3 that is "leg"."""
 
-MAX_COORDINATES = 6
-"""The most coordinates a motion may have, and chain joints and legs a mechanism."""
-
-NAME_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
-"""A coordinate's or a leg's name: an identifier; a coordinate's is not
-``t`` (the time column) and does not end in ``_dot`` or ``_ddot`` (the names
-of its rates' columns)."""
-
+MAX_COORDINATES = _core.MAX_COORDINATES
+"""The most coordinates a motion may have, and chain joints and legs a mechanism (the core's)."""
 
 def name_problem(name, coordinate=True):
-    """Why `name` cannot name a coordinate (or a leg), or None if it can.
+    """Why `name` cannot name a coordinate (or a leg), or None if it can:
+    an identifier (the core's rule, ``_core.is_identifier``); a coordinate's
+    is not ``t`` (the time column) and does not end in ``_dot`` or ``_ddot``
+    (the names of its rates' columns).
 
     Parameters
     ----------
@@ -59,7 +57,7 @@ def name_problem(name, coordinate=True):
     str or None
         A phrase such as ``"expected an identifier ([A-Za-z_][A-Za-z0-9_]*)"``.
     """
-    if not isinstance(name, str) or not NAME_PATTERN.fullmatch(name):
+    if not isinstance(name, str) or not _core.is_identifier(name):
         return "expected an identifier ([A-Za-z_][A-Za-z0-9_]*)"
     if coordinate and name == "t":
         return '"t" is the time column'
@@ -277,8 +275,8 @@ LIMITS = (
         "on, each limit passed is reported, samples are flagged in `results.csv` (`limit_violated`)", "error",
         choices=("error", "warn")),
     Key("limits.singularity_condition", "number", "—", "the singularity measure (of the Jacobian or of a leg's "
-        "eq. (14) matrix) above which a pose is singular: an error whatever `on_limit` says", 1e8,
-        shown_default="1e8", constraint="> 1"),
+        "eq. (14) matrix) above which a pose is singular: an error whatever `on_limit` says", _core.SINGULARITY_CONDITION,
+        shown_default=f"{_core.SINGULARITY_CONDITION:.0e}".replace("+0", ""), constraint="> 1"),
 )
 """The ``[limits]`` keys (see :class:`paradyn.limits.Limits`)."""
 

@@ -23,7 +23,7 @@ import numpy as np
 from . import _core
 from .arrays import check_finite, real_array, thread_count
 from .control import CONTROLLERS, Sensor
-from .errors import LimitError, MotionError, PoseError, SingularityError
+from .errors import LimitError, MotionError, from_status
 
 INTEGRATORS = ("rk4", "adaptive")
 
@@ -101,7 +101,7 @@ def simulate(robot, t, force=None, *, q0=None, qd0=None, integrator="rk4", senso
     qdd = out["qdd"]
     energy = robot.evaluate(q, qd, np.nan_to_num(qdd), t[:steps], outputs=("kinetic_energy", "potential_energy"),
                             check=False, threads=threads)
-    stopped, error = failure, _failure_class(failure or "")
+    status, stopped = failure or (None, None)  # the core's status of a failing step, and where
     if limits is not None and limits.checked:
         checked = robot.evaluate(q, qd, np.nan_to_num(qdd), t[:steps], limits=limits, outputs=("stroke",),
                                  check=False, threads=threads)
@@ -112,17 +112,14 @@ def simulate(robot, t, force=None, *, q0=None, qd0=None, integrator="rk4", senso
             stopped = (f"t = {t[first]:.6g} s (sample {first})" + (f", leg {leg_name}" if leg_name else "")
                        + f": {limit.replace('_max', '').replace('_min', '').replace('_', ' ')} {value:.6g} past "
                        f"limits.{limit} = {getattr(limits, limit):g}")
-            steps, error = first + 1, LimitError
+            steps, status = first + 1, None
     if stopped is not None and on_stop == "raise":
-        raise error(f"simulation stopped: {stopped}")
+        message = f"simulation stopped: {stopped}"
+        raise LimitError(message) if status is None else from_status(status, message)
     kinetic = energy["kinetic_energy"][:steps]
     return Simulation(t=t[:steps], q=q[:steps], qd=qd[:steps], qdd=qdd[:steps], force=applied[:steps],
                       energy=kinetic + energy["potential_energy"][:steps], kinetic_energy=kinetic, stopped=stopped,
                       coordinates=robot.coordinates, legs=robot.legs)
-
-
-def _failure_class(message):
-    return SingularityError if "singular" in message else PoseError
 
 
 def _vector(name, value, k):
@@ -182,7 +179,7 @@ def _fixed_step(robot, t, force, controller, q0, qd0, sensor, n, k):
     if out["failed_step"] >= 0:
         s = int(out["failed_step"])
         leg = f", leg {out['leg']}" if out["leg"] else ""
-        failure = f"t = {t[s]:.6g} s (sample {s}){leg}: {_core.describe_status(out['status'])}"
+        failure = (out["status"], f"t = {t[s]:.6g} s (sample {s}){leg}: {_core.describe_status(out['status'])}")
         q, qd, applied = q[:s + 1], qd[:s + 1], applied[:s]
     if controller is None:
         # Open loop: the forces given (linear over each step), up to the failure.
@@ -239,7 +236,7 @@ def _adaptive(robot, t, force, q0, qd0, n, k):
         qdd, status = _core.forward_dynamics_one(robot.model, np.ascontiguousarray(q), np.ascontiguousarray(qd),
                                                  np.ascontiguousarray(applied(time, q, qd)))
         if status != 0:
-            failure.append(f"t = {time:.6g} s: {_core.describe_status(status)}")
+            failure.append((status, f"t = {time:.6g} s: {_core.describe_status(status)}"))
             raise _Stop
         return np.concatenate([qd, qdd])
 

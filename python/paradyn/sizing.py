@@ -28,7 +28,7 @@ import numpy as np
 from . import _core
 from .actuator import SIZE_IT, Actuator
 from .arrays import thread_count
-from .errors import ConfigError, PoseError, SingularityError
+from .errors import ConfigError, PoseError, from_status
 from .schema import LEGS
 
 ISO_3320_BORES = tuple(mm / 1000 for mm in (8, 10, 12, 16, 20, 25, 32, 40, 50, 63, 80, 90, 100, 110, 125, 140,
@@ -227,7 +227,6 @@ def demands(robot, runs, limits):
     force = np.concatenate([r["force"] for r in runs])
     stroke = np.concatenate([r["stroke"] for r in runs])
     from_limits = limits.stroke_min is not None and limits.stroke_max is not None
-    closed = np.asarray(robot.model.closed_length)
     out = []
     for i, (leg, kind) in enumerate(zip(robot.legs, robot.leg_kinds)):
         low, high = (limits.stroke_min, limits.stroke_max) if from_limits else (stroke[:, i].min(), stroke[:, i].max())
@@ -235,7 +234,7 @@ def demands(robot, runs, limits):
             raise ConfigError(f"leg {leg}: its stroke does not change over the motions: set limits.stroke_min and "
                               "limits.stroke_max, the cylinder's ends")
         # UPS: Hooke joint to ball joint at full extension; PUS: the rod out of its cylinder.
-        length = closed[i] + high if kind == "UPS" else high - low
+        length = robot.model.leg(i).parameters.closed_length + high if kind == "UPS" else high - low
         out.append(Demand(push=max(float(force[:, i].max()), 0.0), pull=max(float(-force[:, i].min()), 0.0),
                           stroke_min=float(low), stroke_max=float(high), buckling_length=float(length)))
     return out
@@ -448,7 +447,7 @@ def natural_frequencies(robot, cylinders, bulk_modulus, q, *, check=True, thread
         status, leg = int(out["status"][s]), int(out["leg"][s])
         where = f"sample {s}" + (f", leg {robot.legs[leg]}" if leg >= 0 else "")
         reason = _core.describe_status(status)
-        raise (SingularityError if "singular" in reason else PoseError)(f"{where}: {reason}")
+        raise from_status(status, f"{where}: {reason}")
     return {key: out[key] for key in ("leg_stiffness", "stiffness", "frequency", "modes")}
 
 

@@ -2,12 +2,11 @@
 // the one recursion over bodies that serves every leg and the passive chain
 // (eq. 11-13, 18, 21).
 //
-//   UPS leg: 0 Hooke cross (revolute about its first axis u, phi10),
-//            1 cylinder    (revolute about the cross's second axis, phi21),
-//            2 piston      (prismatic along the leg axis n, the stroke);
-//   PUS leg: 0 slider      (prismatic along the slider's axis, the stroke),
-//            1 Hooke cross (revolute about u, phi10),
-//            2 rod         (revolute about the cross's second axis, phi21);
+//   a leg:   its kind's three bodies, as its LegLayout (legs.hpp) says:
+//            UPS cross (revolute about the Hooke joint's first axis u,
+//            phi10), cylinder (about the cross's second axis, phi21),
+//            piston (prismatic along the leg axis n, the stroke); PUS
+//            slider (prismatic, the stroke), cross, rod;
 //   passive chain: its k joints, the platform fixed to the last body; for
 //            the paper's leg D: link 1 (prismatic along z0, lambda_D),
 //            the Hooke cross (about x0, alpha1), the platform (about y, alpha2).
@@ -17,7 +16,7 @@
 // through origin[k] when revolute.
 #pragma once
 
-#include "paradyn/types.hpp"
+#include "paradyn/legs.hpp"
 
 namespace paradyn {
 
@@ -70,7 +69,6 @@ struct Chain {
   }
 };
 
-inline constexpr int kLegBodies = 3;
 using LegChain = Chain<kLegBodies>;
 using PassiveChain = Chain<kMaxCoordinates>;
 

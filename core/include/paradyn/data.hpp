@@ -29,8 +29,13 @@ enum class Status : std::uint8_t {
   singular_slider,       // a PUS leg's eq. (14) matrix singular (rod perpendicular to its slider)
 };
 
+// The stages of the inverse model, in order (algorithms.hpp).
+enum class Stage : std::uint8_t { none, positions, velocities, accelerations, dynamics };
+
 // One line of English for a Status, e.g. "Hooke joint singular".
 const char* describe(Status status);
+// Its name as written here, e.g. "singular_hooke_joint".
+const char* status_name(Status status);
 
 // Whether `status` is a singularity (the results are in Data) rather than a
 // pose or input that could not be evaluated at all.
@@ -91,6 +96,10 @@ struct Data {
   // mass_matrix(), bias_force() -- the equations of motion in q (dynamics.hpp)
   MatX mass_matrix;  // M(q), k x k
   VecX bias_force;   // h(q, qd), k
+
+  // The last stage evaluate() completed, its results in Data (a singular
+  // pose's included); the later stages' fields are another sample's.
+  Stage stage = Stage::none;
 
   int failed_leg = -1;  // the failing leg's index when a stage returned a leg's failure, else -1
 };

@@ -40,7 +40,9 @@ struct AxialBodyParameters {
   std::optional<double> length;              // cylinder, piston: default the closed length
 };
 
+// The kinds of leg; each has its kernels in core/src/legs/ (legs.hpp).
 enum class LegKind { ups, pus };
+inline constexpr LegKind kLegKinds[] = {LegKind::ups, LegKind::pus};
 
 struct LegParameters {
   std::string name;  // "A", "B"...: columns, errors

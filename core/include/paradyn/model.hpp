@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "paradyn/legs.hpp"
 #include "paradyn/mechanism.hpp"
 #include "paradyn/paper.hpp"
 
@@ -19,14 +20,6 @@ struct Body {
   Mat3 inertia = Mat3::Zero();  // about the centre of mass
 };
 
-// Mass properties of a body that is axisymmetric about its leg's axis.
-struct AxialBody {
-  double mass = 0.0;
-  double com = 0.0;  // along the axis from the body's reference point
-  double inertia_transverse = 0.0;
-  double inertia_axial = 0.0;
-};
-
 // One joint of the passive chain at the home pose, and the body it moves.
 struct ChainJoint {
   std::string name;
@@ -38,11 +31,13 @@ struct ChainJoint {
   Body body;                    // the same; the last one with the platform too
 };
 
+// An actuated leg: what every kind has, and its kind's own parameters.
 struct Leg {
   std::string name;
-  LegKind kind = LegKind::ups;
-  Vec3 base = Vec3::Zero();
-  Vec3 platform = Vec3::Zero();  // ball joint from G, platform axes
+  LegType type;       // the kind's parameters: UpsLeg or PusLeg (legs.hpp)
+  LegLayout layout;   // its bodies in its chain
+  Vec3 base = Vec3::Zero();        // UPS: the Hooke centre; PUS: the Hooke centre at zero stroke
+  Vec3 platform = Vec3::Zero();    // ball joint from G, platform axes
   Vec3 ball_axis = Vec3::UnitZ();  // platform axes, unit
   // The Hooke joint: first axis u, second axis w0 = unit(n0 x u) at home,
   // v = u x w0; the home axis n0 = -cos(beta) u + sin(beta) v.
@@ -52,22 +47,19 @@ struct Leg {
   Vec3 home_axis = Vec3::UnitZ();
   double home_elevation = 0.0;  // beta, in (0, pi)
   double cos_beta = 0.0, sin_beta = 1.0;
-  // UPS: stroke = |ball - base| - closed_length; A3 = ball - piston_length n.
-  double closed_length = 0.0;
-  double cylinder_length = 0.0;
-  double piston_length = 0.0;
-  AxialBody cylinder;  // com from the base
-  AxialBody piston;    // com from A3
-  // PUS: the Hooke centre base + stroke slider_axis, the rod of constant
-  // length; `branch` is +-1, the sign of the rod's component along the slider.
-  Vec3 slider_axis = Vec3::UnitZ();
-  double rod_length = 0.0;
-  double branch = 1.0;
-  double slider_mass = 0.0;
-  AxialBody rod;  // com from the Hooke centre
-  // The leg's joint whose actuator drives it: 2 (UPS piston), 0 (PUS slider).
-  int actuated_joint = 2;
 };
+
+// Throws std::invalid_argument unless `value` can be the singularity measure
+// above which a pose is singular (limits.singularity_condition): above 1.
+void validate_singularity_condition(double value);
+
+// A name of a coordinate or a leg, which columns and keys are made of:
+// letters, digits and underscores, not starting with a digit.
+bool is_identifier(const std::string& name);
+
+// A kind's name in a config ("UPS"), and the kind of a name, if any.
+const char* kind_name(LegKind kind);
+std::optional<LegKind> kind_named(const std::string& name);
 
 class Model {
  public:

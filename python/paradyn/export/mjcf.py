@@ -135,23 +135,24 @@ def _bodies(robot):
         # stroke, which the loop closure checks against the platform's.
         name, base, n0 = leg.name, leg.base, leg.home_axis
         u, w0 = leg.hooke_axis, leg.hooke_second_axis
+        own = leg.parameters  # the kind's own: UpsLeg or PusLeg
         if leg.kind == "UPS":
-            ball = base + (leg.closed_length + home["stroke"][i]) * n0
-            lower = ball - leg.piston_length * n0  # A3, the piston's reference point
+            ball = base + (own.closed_length + home["stroke"][i]) * n0
+            lower = ball - own.piston_length * n0  # A3, the piston's reference point
             bodies += [
                 _Body(f"{name}_cross", None, base, "hinge", u, 0.0, base, None),
-                _axial_body(f"{name}_cylinder", f"{name}_cross", base, "hinge", w0, leg.cylinder,
-                            leg.cylinder_length, n0, shape=[(base, base + leg.cylinder_length * n0)]),
-                _axial_body(f"{name}_piston", f"{name}_cylinder", lower, "slide", n0, leg.piston,
-                            leg.piston_length, n0, shape=[(lower, ball)], sites=[(f"{name}_tip", ball)]),
+                _axial_body(f"{name}_cylinder", f"{name}_cross", base, "hinge", w0, own.cylinder,
+                            own.cylinder_length, n0, shape=[(base, base + own.cylinder_length * n0)]),
+                _axial_body(f"{name}_piston", f"{name}_cylinder", lower, "slide", n0, own.piston,
+                            own.piston_length, n0, shape=[(lower, ball)], sites=[(f"{name}_tip", ball)]),
             ]
         else:
-            ball = base + leg.rod_length * n0  # the Hooke centre at zero stroke, home
+            ball = base + own.rod_length * n0  # the Hooke centre at zero stroke, home
             bodies += [
-                _Body(f"{name}_slider", None, base, "slide", leg.slider_axis, leg.slider_mass, base, None,
+                _Body(f"{name}_slider", None, base, "slide", own.slider_axis, own.slider_mass, base, None,
                       shape=[(base, base)]),
                 _Body(f"{name}_cross", f"{name}_slider", base, "hinge", u, 0.0, base, None),
-                _axial_body(f"{name}_rod", f"{name}_cross", base, "hinge", w0, leg.rod, leg.rod_length, n0,
+                _axial_body(f"{name}_rod", f"{name}_cross", base, "hinge", w0, own.rod, own.rod_length, n0,
                             shape=[(base, ball)], sites=[(f"{name}_tip", ball)]),
             ]
     return bodies

@@ -3,7 +3,7 @@
 Everything drawn is geometry the core computes, read from
 :class:`~paradyn.Results` (``base_joint``, ``piston_joint``, ``ball_joint``,
 ``leg_axis``, ``chain_joint``, ``chain_axis``, ``platform_position``) and
-from the Model (``leg_base``, ``leg_lengths``, ``slider_axis``,
+from the Model (``leg_base``, each leg's ``parameters``,
 ``leg_platform``, ``chain_masses``); :func:`scene` gathers it:
 
 - the base: the polygon through the legs' base points, ordered around their
@@ -191,7 +191,9 @@ def scene(robot, results, index):
 
 def _cylinder_tops(robot, results):
     """The top of each UPS leg's cylinder at every sample, X1 + cylinder length n, shape (N, n, 3) (m)."""
-    return results["base_joint"] + np.asarray(robot.model.leg_lengths)[:, 0, None] * results["leg_axis"]
+    lengths = [robot.model.leg(i).parameters.cylinder_length if kind == "UPS" else 0.0
+               for i, kind in enumerate(robot.leg_kinds)]
+    return results["base_joint"] + np.asarray(lengths)[:, None] * results["leg_axis"]
 
 
 def _foot_of_origin(point, axis):
@@ -202,8 +204,9 @@ def _foot_of_origin(point, axis):
 def _rail(robot, results, i):
     """Leg `i`'s rail: along its slider axis over the run's strokes, with a margin."""
     model = robot.model
-    axis = np.asarray(model.slider_axis)[i]
-    margin = RAIL_MARGIN * np.asarray(model.leg_lengths)[i, 1]
+    slider = model.leg(i).parameters
+    axis = np.asarray(slider.slider_axis)
+    margin = RAIL_MARGIN * slider.rod_length
     stroke = results["stroke"][:, i]
     ends = (stroke.min() - margin, stroke.max() + margin)
     return np.asarray(model.leg_base)[i] + np.outer(ends, axis)

@@ -273,7 +273,6 @@ def _member_parameters(robot, mechanism):
     """A member's parameters: one table per part, its keys (:data:`paradyn.schema.FAMILY`) and values."""
     model = robot.model
     points = np.asarray(model.chain_points)
-    lengths = np.asarray(model.leg_lengths)
     parts = [("Platform", [(key.name, key, getattr(mechanism.platform, key.name), None, key.unit)
                            for key in keys_in(FAMILY, "platform").values()])]
     for j, joint in enumerate(mechanism.chain):
@@ -284,8 +283,9 @@ def _member_parameters(robot, mechanism):
             rows.append((key.name, key, getattr(joint, key.name), resolved, unit))
         parts.append((f"Chain joint {joint.name} ({joint.joint})", rows))
     for i, leg in enumerate(mechanism.legs):
-        resolved = {"closed_length": model.closed_length[i], "cylinder.length": lengths[i, 0],
-                    "piston.length": lengths[i, 1]}
+        own = model.leg(i).parameters
+        resolved = ({"closed_length": own.closed_length, "cylinder.length": own.cylinder_length,
+                     "piston.length": own.piston_length} if leg.kind == "UPS" else {})
         rows = []
         for key in keys_in(FAMILY, "leg").values():
             if key.only_for not in (None, leg.kind):

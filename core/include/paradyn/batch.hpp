@@ -1,0 +1,128 @@
+// The batch: a block of samples through the stages into named outputs, the
+// C++ API behind Robot.evaluate and Robot.run. It decides, per status, what
+// a sample's outputs are: computed, or NaN for what was not computed (never
+// another sample's values). Allocation-free per sample; one Batch per thread.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "paradyn/algorithms.hpp"
+#include "paradyn/diagnostics.hpp"
+#include "paradyn/limits.hpp"
+#include "paradyn/newton_euler.hpp"
+
+namespace paradyn {
+
+// The axes of an output after the sample axis: the legs (n), the
+// coordinates (k), or 3 (xyz, or a leg's three joints).
+enum class OutputAxis : std::uint8_t { leg, coordinate, three };
+
+// What an output needs computed beyond the inverse model.
+enum class OutputNeeds : std::uint8_t { nothing, diagnostics, reactions, virtual_rates };
+
+// One evaluated sample, as an output reads it.
+struct SampleView {
+  const Model& model;
+  const Data& data;
+  const Diagnostics& diagnostics;
+  const Reactions& reactions;
+};
+
+// One named output: its axes, unit and meaning, the stage that computes
+// it, what else it needs, whether it exists for the paper's robot only, and
+// how to write one sample's values in C order.
+struct Output {
+  const char* name;
+  std::vector<OutputAxis> axes;
+  const char* unit;
+  const char* meaning;
+  Stage stage;
+  void (*write)(const SampleView&, double*);
+  OutputNeeds needs = OutputNeeds::nothing;
+  bool paper_only = false;
+
+  std::vector<std::size_t> shape(const Model& model) const;
+  std::size_t size(const Model& model) const;
+  bool available(const Model& model) const { return !paper_only || model.paper().has_value(); }
+};
+
+// Every output, in the order of results.csv.
+const std::vector<Output>& outputs();
+const Output* find_output(const std::string& name);
+
+// The two methods of the inverse dynamics: virtual powers, and Newton-Euler
+// with every joint reaction.
+enum class Method : std::uint8_t { virtual_powers, newton_euler };
+inline constexpr Method kMethods[] = {Method::virtual_powers, Method::newton_euler};
+const char* method_name(Method method);  // "virtual_powers", "newton_euler"
+// The method of a name; throws std::invalid_argument naming the choices.
+Method method_named(const std::string& name);
+
+// The outputs `names` asks for (null: all of the method's), in table order;
+// throws std::invalid_argument naming one unknown for the method or robot.
+std::vector<const Output*> select_outputs(const Model& model, Method method, const std::vector<std::string>* names);
+
+// Where an output's values go: sample s at data + s * size.
+struct BatchColumn {
+  const Output* output = nullptr;
+  double* data = nullptr;
+  std::size_t size = 0;
+  std::size_t first_not_finite = std::numeric_limits<std::size_t>::max();  // of a regular sample
+};
+
+// A sample that could not be evaluated, or a singular one with `check`.
+struct SampleFailure {
+  std::size_t index = std::numeric_limits<std::size_t>::max();
+  int leg = -1;
+  Status status = Status::ok;
+  double measure = std::numeric_limits<double>::quiet_NaN();  // of a singular sample
+};
+
+struct BatchOptions {
+  bool check = true;               // a singular sample fails; false: it is kept, with its measure
+  const Limits* limits = nullptr;  // checked at every sample when set
+};
+
+class Batch {
+ public:
+  Batch(const Model& model, std::vector<BatchColumn> columns, BatchOptions options);
+
+  // Samples [begin, end) of q, qd, qdd (row-major, k values each) into the
+  // columns; `violated` (with limits) gets a flag per sample. Stops at the
+  // first sample that fails and returns false.
+  bool run(const double* q, const double* qd, const double* qdd, std::size_t begin, std::size_t end,
+           bool* violated = nullptr);
+
+  // One sample into Data; returns its status (singular statuses too) and
+  // records a failure as run() does. Then write() gives its outputs.
+  Status evaluate(VectorRef q, VectorRef qd, VectorRef qdd, std::size_t index = 0);
+  // Whether the last sample was kept (ok, or singular without check).
+  bool kept() const { return kept_; }
+  // An output's values of the last sample: NaN where its stage was not reached.
+  void write(const Output& output, double* out) const;
+
+  const SampleFailure& failure() const { return failure_; }
+  const LimitReport& limit_report() const { return limit_report_; }
+  const std::vector<BatchColumn>& columns() const { return columns_; }
+  const Data& data() const { return data_; }
+
+ private:
+  const Model& model_;
+  std::vector<BatchColumn> columns_;
+  BatchOptions options_;
+  bool reactions_ = false, diagnostics_ = false, virtual_rates_ = false;
+  Data data_;
+  Diagnostics diagnostics_values_;
+  Reactions reactions_values_;
+  LimitValues limit_values_;
+  LimitReport limit_report_;
+  SampleFailure failure_;
+  bool kept_ = false;
+  bool singular_ = false;
+};
+
+}  // namespace paradyn

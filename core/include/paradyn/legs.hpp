@@ -1,0 +1,69 @@
+// The kinds of actuated leg, each its own type: its resolved parameters
+// here, its kernel for every stage in core/src/legs/<kind>.hpp. A Leg holds
+// one of them in a std::variant, and every stage reaches a leg's kernel by
+// std::visit (core/src/legs/dispatch.hpp), which fails to compile when a
+// kind lacks one. docs/mechanisms.md says how to add a kind.
+#pragma once
+
+#include <array>
+#include <variant>
+
+#include "paradyn/types.hpp"
+
+namespace paradyn {
+
+// Every kind's chain has three bodies (chain.hpp).
+inline constexpr int kLegBodies = 3;
+
+// Mass properties of a body that is axisymmetric about its leg's axis.
+struct AxialBody {
+  double mass = 0.0;
+  double com = 0.0;  // along the axis from the body's reference point
+  double inertia_transverse = 0.0;
+  double inertia_axial = 0.0;
+};
+
+// UPS: Hooke joint on the base, actuated prismatic joint along the leg, ball
+// joint. stroke = |ball - base| - closed_length; A3 = ball - piston_length n.
+struct UpsLeg {
+  double closed_length = 0.0;
+  double cylinder_length = 0.0;
+  double piston_length = 0.0;
+  AxialBody cylinder;  // com from the base
+  AxialBody piston;    // com from A3
+};
+
+// PUS: actuated slider on the base, Hooke joint on the slider, rod of
+// constant length, ball joint. The Hooke centre is base + stroke
+// slider_axis; `branch` is +-1, the sign of the rod's component along the
+// slider, the root of the loop closure that holds home.
+struct PusLeg {
+  Vec3 slider_axis = Vec3::UnitZ();
+  double rod_length = 0.0;
+  double branch = 1.0;
+  double slider_mass = 0.0;
+  AxialBody rod;  // com from the Hooke centre
+};
+
+using LegType = std::variant<UpsLeg, PusLeg>;
+
+// Where a leg's bodies sit in its chain (chain.hpp): body m is moved by
+// joint m from body m - 1 (the base before body 0). The names are those of
+// the outputs, the MJCF export and the drawing.
+struct LegBody {
+  const char* name = "";  // "cylinder", "slider", "rod"...
+  JointType joint = JointType::revolute;  // the joint that moves it
+  const char* joint_name = "";
+};
+
+struct LegLayout {
+  const char* kind = "";  // "UPS", "PUS": the config's leg.kind
+  std::array<LegBody, kLegBodies> bodies{};
+  int cross = 0;          // the Hooke joint's cross: its first joint (about u) moves it
+  int actuated = 0;       // the actuated joint
+  // Whether body m's reference point is body m - 1's whatever the pose
+  // (chain.hpp skips the lever arm between them).
+  std::array<bool, kLegBodies> at_previous_origin{};
+};
+
+}  // namespace paradyn

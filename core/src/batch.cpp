@@ -1,0 +1,424 @@
+#include "paradyn/batch.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "paradyn/energy.hpp"
+
+namespace paradyn {
+namespace {
+
+using S = const SampleView&;
+constexpr auto L = OutputAxis::leg, K = OutputAxis::coordinate, X = OutputAxis::three;
+
+// Writes the values of a vector or matrix (row by row) to out.
+template <typename Matrix>
+void put(double* out, const Matrix& m) {
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    for (Eigen::Index c = 0; c < m.cols(); ++c) *out++ = m(r, c);
+}
+
+// Per leg, get(i) of every leg one after the other.
+template <typename Get>
+void per_leg(S s, double* out, Get get) {
+  for (int i = 0; i < s.model.legs(); ++i) {
+    const auto value = get(i);
+    put(out, value);
+    out += value.size();
+  }
+}
+
+template <typename Get>
+void per_leg_scalar(S s, double* out, Get get) {
+  for (int i = 0; i < s.model.legs(); ++i) out[i] = get(i);
+}
+
+// The index in leg i's chain of its Hooke joint's cross, and the body after
+// it, on which the Hooke joint's reaction acts.
+int cross(const Model& model, int i) { return model.leg(i).layout.cross; }
+int hooke_reaction(const Model& model, int i) { return cross(model, i) + 1; }
+
+const PassiveChain& chain(S s) { return s.data.chain; }
+int last(S s) { return s.model.coordinates() - 1; }
+
+
+}  // namespace
+
+const std::vector<Output>& outputs() {
+  static const std::vector<Output> table = {
+      {"lambda_D", {}, "m", "passive leg's stroke, z - l1 - l6 (eq. 8)",
+       Stage::positions,
+       [](S s, double* o) { *o = s.data.q(0) - s.model.home()(0); }, OutputNeeds::nothing, true},
+      {"stroke", {L}, "m", "actuator stroke: UPS |A4 - A1| - closed length (eq. 9-10); PUS the slider's travel",
+       Stage::positions,
+       [](S s, double* o) { put(o, s.data.stroke); }},
+      {"stroke_rate", {L}, "m/s", "stroke rate (v32)", Stage::velocities,
+       [](S s, double* o) { put(o, s.data.stroke_rate); }},
+      {"stroke_accel", {L}, "m/s^2", "stroke acceleration (gamma32)",
+       Stage::accelerations,
+       [](S s, double* o) { put(o, s.data.stroke_accel); }},
+      {"phi10", {L}, "rad", "the Hooke joint's first angle, about its first axis (zero at home)",
+       Stage::positions,
+       [](S s, double* o) { put(o, s.data.phi10); }},
+      {"phi21", {L}, "rad", "the Hooke joint's second angle (zero at home)",
+       Stage::positions,
+       [](S s, double* o) { put(o, s.data.phi21); }},
+      {"phi10_rate", {L}, "rad/s", "omega10",
+       Stage::velocities,
+       [](S s, double* o) { per_leg_scalar(s, o, [&](int i) { return s.data.leg[i].rate(cross(s.model, i)); }); }},
+      {"phi21_rate", {L}, "rad/s", "omega21",
+       Stage::velocities,
+       [](S s, double* o) { per_leg_scalar(s, o, [&](int i) { return s.data.leg[i].rate(cross(s.model, i) + 1); }); }},
+      {"phi10_accel", {L}, "rad/s^2", "epsilon10",
+       Stage::accelerations,
+       [](S s, double* o) { per_leg_scalar(s, o, [&](int i) { return s.data.leg[i].accel(cross(s.model, i)); }); }},
+      {"phi21_accel", {L}, "rad/s^2", "epsilon21",
+       Stage::accelerations,
+       [](S s, double* o) { per_leg_scalar(s, o, [&](int i) { return s.data.leg[i].accel(cross(s.model, i) + 1); }); }},
+      {"force", {L}, "N",
+       "actuator force by virtual powers (eq. 19-21): UPS along +n on the piston, PUS along +axis on the slider",
+       Stage::dynamics,
+       [](S s, double* o) { put(o, s.data.force); }},
+      {"power", {L}, "W", "actuator power f * stroke_rate (p32 = f32 v32)", Stage::dynamics,
+       [](S s, double* o) { put(o, s.data.power); }},
+      {"jacobian", {L, K}, "m/m, m/rad", "stroke rates = jacobian @ qd",
+       Stage::velocities,
+       [](S s, double* o) { put(o, s.data.jacobian); }},
+      {"generalized_force", {K}, "N, N m", "the bodies' inertia and weight in the coordinates: M(q) qdd + h(q, qd)",
+       Stage::dynamics,
+       [](S s, double* o) { put(o, s.data.generalized_force); }},
+      {"platform_position", {X}, "m", "G, the platform's origin", Stage::positions,
+       [](S s, double* o) { put(o, s.data.platform_position); }},
+      {"chain_joint", {K, X}, "m", "each chain joint's moved body's reference point (the paper's D1, G, G)",
+       Stage::positions,
+       [](S s, double* o) {
+         for (int j = 0; j < s.model.coordinates(); ++j) put(o + 3 * j, chain(s).origin[j]);
+       }},
+      {"chain_axis", {K, X}, "-", "each chain joint's unit axis",
+       Stage::positions,
+       [](S s, double* o) {
+         for (int j = 0; j < s.model.coordinates(); ++j) put(o + 3 * j, chain(s).axis[j]);
+       }},
+      {"platform_rotation", {X, X}, "-", "R, platform to base axes (the paper's a^T)",
+       Stage::positions,
+       [](S s, double* o) { put(o, s.data.platform_rotation); }},
+      {"platform_velocity", {X}, "m/s", "velocity of G",
+       Stage::velocities,
+       [](S s, double* o) {
+         put(o, point_velocity(chain(s), last(s), s.data.platform_position - chain(s).origin[last(s)]));
+       }},
+      {"platform_acceleration", {X}, "m/s^2", "acceleration of G",
+       Stage::accelerations,
+       [](S s, double* o) {
+         put(o, point_acceleration(chain(s), last(s), s.data.platform_position - chain(s).origin[last(s)]));
+       }},
+      {"platform_omega", {X}, "rad/s", "platform's angular velocity",
+       Stage::velocities,
+       [](S s, double* o) { put(o, chain(s).omega[last(s)]); }},
+      {"platform_epsilon", {X}, "rad/s^2", "platform's angular acceleration",
+       Stage::accelerations,
+       [](S s, double* o) { put(o, chain(s).epsilon[last(s)]); }},
+
+      // Joint positions, velocities and accelerations per leg (leg, xyz).
+      {"base_joint", {L, X}, "m", "the Hooke joint's centre: UPS A1; PUS on the slider",
+       Stage::positions,
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.hooke_centre[i]; }); }},
+      {"piston_joint", {L, X}, "m", "the actuated body's reference point: UPS A3, the piston's lower end; PUS the Hooke centre",
+       Stage::positions,
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg[i].origin[s.model.leg(i).layout.actuated]; }); }},
+      {"ball_joint", {L, X}, "m", "A4, centre of the ball joint",
+       Stage::positions,
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.ball_joint[i]; }); }},
+      {"leg_axis", {L, X}, "-", "unit leg (rod) axis n, from the Hooke centre to A4",
+       Stage::positions,
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg_axis[i]; }); }},
+      {"piston_joint_velocity", {L, X}, "m/s", "velocity of piston_joint",
+       Stage::velocities,
+       [](S s, double* o) {
+         per_leg(s, o, [&](int i) { return s.data.leg[i].velocity[s.model.leg(i).layout.actuated]; });
+       }},
+      {"piston_joint_acceleration", {L, X}, "m/s^2", "acceleration of piston_joint",
+       Stage::accelerations,
+       [](S s, double* o) {
+         per_leg(s, o, [&](int i) { return s.data.leg[i].acceleration[s.model.leg(i).layout.actuated]; });
+       }},
+      {"ball_joint_velocity", {L, X}, "m/s", "velocity of A4",
+       Stage::velocities,
+       [](S s, double* o) {
+         per_leg(s, o, [&](int i) {
+           return point_velocity(chain(s), last(s), s.data.ball_joint[i] - chain(s).origin[last(s)]);
+         });
+       }},
+      {"ball_joint_acceleration", {L, X}, "m/s^2", "acceleration of A4",
+       Stage::accelerations,
+       [](S s, double* o) {
+         per_leg(s, o, [&](int i) {
+           return point_acceleration(chain(s), last(s), s.data.ball_joint[i] - chain(s).origin[last(s)]);
+         });
+       }},
+      {"cross_omega", {L, X}, "rad/s", "angular velocity of the Hooke joint's cross",
+       Stage::velocities,
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg[i].omega[cross(s.model, i)]; }); }},
+      {"cross_epsilon", {L, X}, "rad/s^2", "angular acceleration of the cross",
+       Stage::accelerations,
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg[i].epsilon[cross(s.model, i)]; }); }},
+      {"leg_omega", {L, X}, "rad/s", "angular velocity of the cylinder and piston (PUS: the rod)",
+       Stage::velocities,
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg[i].omega[2]; }); }},
+      {"leg_epsilon", {L, X}, "rad/s^2", "angular acceleration of the cylinder and piston (PUS: the rod)",
+       Stage::accelerations,
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg[i].epsilon[2]; }); }},
+      {"cross_rotation", {L, X, X}, "-", "orientation of the cross, Rot(u, phi10)",
+       Stage::positions,
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.cross_rotation[i]; }); }},
+      {"leg_rotation", {L, X, X}, "-", "orientation of the cylinder and piston (PUS: the rod), Rot(u, phi10) Rot(w0, phi21)",
+       Stage::positions,
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg_rotation[i]; }); }},
+      // Virtual velocities, eq. (16): [actuator j, ...] for a unit rate of actuator j alone.
+      {"virtual_rates", {L, L, X}, "per m/s", "eq. (16): [actuator, leg, joint] the leg joints' rates",
+       Stage::velocities,
+       [](S s, double* o) {
+         const int n = s.model.legs();
+         for (int j = 0; j < n; ++j)
+           for (int i = 0; i < n; ++i)
+             for (int m = 0; m < kLegBodies; ++m) *o++ = s.data.virtual_rates[i](m, j);
+       },
+       OutputNeeds::virtual_rates},
+      {"virtual_coordinate_rates", {L, K}, "per m/s", "eq. (16): [actuator, coordinate] the coordinates' rates",
+       Stage::velocities,
+       [](S s, double* o) { put(o, s.data.jacobian_inverse.transpose()); }},
+      // Diagnostics: closeness to singularities and the angles joint limits bound.
+      {"jacobian_cond", {}, "-", "the singularity measure of the Jacobian (docs/method.md)",
+       Stage::positions,
+       [](S s, double* o) { *o = s.data.jacobian_condition; }},
+      {"leg_cond", {L}, "-", "the singularity measure of each leg's eq. (14) matrix (Hooke-joint system)",
+       Stage::positions,
+       [](S s, double* o) { put(o, s.data.leg_condition); }},
+      {"hooke_angle", {L}, "rad", "tilt of the leg axis n from its home axis n0",
+       Stage::positions,
+       [](S s, double* o) { put(o, s.diagnostics.hooke_angle); }, OutputNeeds::diagnostics},
+      {"ball_angle", {L}, "rad", "angle between the leg axis n and the ball joint's axis (default the platform normal)",
+       Stage::positions,
+       [](S s, double* o) { put(o, s.diagnostics.ball_angle); }, OutputNeeds::diagnostics},
+      {"platform_tilt", {}, "rad", "angle between the platform normal and z0",
+       Stage::positions,
+       [](S s, double* o) { *o = s.diagnostics.platform_tilt; }, OutputNeeds::diagnostics},
+      {"kinetic_energy", {}, "J", "kinetic energy of the whole mechanism",
+       Stage::velocities,
+       [](S s, double* o) { *o = kinetic_energy(s.data); }},
+      {"potential_energy", {}, "J", "potential energy, sum of m g z_com",
+       Stage::positions,
+       [](S s, double* o) { *o = potential_energy(s.model, s.data); }},
+      {"mechanical_power", {}, "W", "d/dt (kinetic + potential); equals the sum of the powers",
+       Stage::accelerations,
+       [](S s, double* o) { *o = mechanical_power(s.model, s.data); }},
+
+      // Reactions of the Newton-Euler method, base axes; each is what the
+      // first-named body applies to the second.
+      {"ball_force", {L, X}, "N", "on the platform by the leg, at A4",
+       Stage::dynamics,
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.reactions.ball_force[i]; }); }, OutputNeeds::reactions},
+      {"prismatic_force", {L, X}, "N",
+       "at the actuated prismatic joint: UPS on the piston by the cylinder, PUS on the slider by the base; along "
+       "its axis the actuator force",
+       Stage::dynamics,
+       [](S s, double* o) {
+         per_leg(s, o, [&](int i) { return s.reactions.leg_joint_force[i][s.model.leg(i).layout.actuated]; });
+       },
+       OutputNeeds::reactions},
+      {"prismatic_moment", {L, X}, "N m", "the same joint's moment, about piston_joint",
+       Stage::dynamics,
+       [](S s, double* o) {
+         per_leg(s, o, [&](int i) { return s.reactions.leg_joint_moment[i][s.model.leg(i).layout.actuated]; });
+       },
+       OutputNeeds::reactions},
+      {"hooke_force", {L, X}, "N", "through the Hooke joint: on the cylinder (PUS: the rod) by the base (PUS: the slider)",
+       Stage::dynamics,
+       [](S s, double* o) {
+         per_leg(s, o, [&](int i) { return s.reactions.leg_joint_force[i][hooke_reaction(s.model, i)]; });
+       },
+       OutputNeeds::reactions},
+      {"hooke_moment", {L, X}, "N m", "the same, about the Hooke centre; none along either Hooke axis",
+       Stage::dynamics,
+       [](S s, double* o) {
+         per_leg(s, o, [&](int i) { return s.reactions.leg_joint_moment[i][hooke_reaction(s.model, i)]; });
+       },
+       OutputNeeds::reactions},
+      {"chain_force", {K, X}, "N", "at each chain joint: on the body it moves by the one before (the base first)",
+       Stage::dynamics,
+       [](S s, double* o) {
+         for (int j = 0; j < s.model.coordinates(); ++j) put(o + 3 * j, s.reactions.chain_joint_force[j]);
+       },
+       OutputNeeds::reactions},
+      {"chain_moment", {K, X}, "N m", "the same, about the moved body's reference point; none along a revolute axis",
+       Stage::dynamics,
+       [](S s, double* o) {
+         for (int j = 0; j < s.model.coordinates(); ++j) put(o + 3 * j, s.reactions.chain_joint_moment[j]);
+       },
+       OutputNeeds::reactions},
+      {"passive_prismatic_force", {X}, "N", "on link 1 by the base; horizontal (none along z)",
+       Stage::dynamics,
+       [](S s, double* o) { put(o, s.reactions.chain_joint_force[0]); }, OutputNeeds::reactions, true},
+      {"passive_prismatic_moment", {X}, "N m", "on link 1 by the base, about D1",
+       Stage::dynamics,
+       [](S s, double* o) { put(o, s.reactions.chain_joint_moment[0]); }, OutputNeeds::reactions, true},
+      {"platform_hooke_force", {X}, "N", "on the platform by link 1, at G",
+       Stage::dynamics,
+       [](S s, double* o) { put(o, s.reactions.chain_joint_force[2]); }, OutputNeeds::reactions, true},
+      {"platform_hooke_moment", {X}, "N m", "on the platform by link 1, about G; none along x0 nor the platform's y",
+       Stage::dynamics,
+       [](S s, double* o) { put(o, s.reactions.chain_joint_moment[2]); }, OutputNeeds::reactions, true},
+      {"newton_euler_force", {L}, "N", "the actuator forces by Newton-Euler: prismatic_force along the actuated axis",
+       Stage::dynamics,
+       [](S s, double* o) { put(o, s.reactions.actuator_force); }, OutputNeeds::reactions},
+      {"newton_euler_residual", {}, "N, N m", "largest residual of every body's Newton-Euler equations",
+       Stage::dynamics,
+       [](S s, double* o) { *o = newton_euler_residual(s.model, s.data, s.reactions); }, OutputNeeds::reactions},
+  };
+  return table;
+}
+
+
+std::vector<std::size_t> Output::shape(const Model& model) const {
+  std::vector<std::size_t> out;
+  for (OutputAxis a : axes) out.push_back(a == OutputAxis::three ? 3 : static_cast<std::size_t>(model.coordinates()));
+  return out;
+}
+
+std::size_t Output::size(const Model& model) const {  // without shape()'s vector: per sample
+  std::size_t n = 1;
+  for (OutputAxis a : axes) n *= a == OutputAxis::three ? 3 : static_cast<std::size_t>(model.coordinates());
+  return n;
+}
+
+const Output* find_output(const std::string& name) {
+  for (const Output& o : outputs()) {
+    if (name == o.name) return &o;
+  }
+  return nullptr;
+}
+
+const char* method_name(Method method) {
+  switch (method) {
+    case Method::virtual_powers: return "virtual_powers";
+    case Method::newton_euler: return "newton_euler";
+  }
+  return "";
+}
+
+Method method_named(const std::string& name) {
+  std::string choices;
+  for (Method method : kMethods) {
+    if (name == method_name(method)) return method;
+    choices += std::string(choices.empty() ? "'" : " or '") + method_name(method) + "'";
+  }
+  throw std::invalid_argument("method must be " + choices + ", got '" + name + "'");
+}
+
+std::vector<const Output*> select_outputs(const Model& model, Method method, const std::vector<std::string>* names) {
+  const bool newton = method == Method::newton_euler;
+  const char* method_text = method_name(method);
+  if (names) {
+    for (const std::string& name : *names) {
+      const Output* found = find_output(name);
+      if (!found || !found->available(model) || (found->needs == OutputNeeds::reactions && !newton)) {
+        throw std::invalid_argument("outputs: unknown output '" + name + "' for method '" + method_text +
+                                    (found && !found->available(model) ? "' and this robot" : "'"));
+      }
+    }
+  }
+  std::vector<const Output*> wanted;
+  for (const Output& o : outputs()) {
+    if (!o.available(model)) continue;
+    const bool asked = names ? std::find(names->begin(), names->end(), o.name) != names->end()
+                             : newton || o.needs != OutputNeeds::reactions;
+    if (asked) wanted.push_back(&o);
+  }
+  return wanted;
+}
+
+namespace {
+
+bool all_finite(const double* values, std::size_t count) {
+  bool finite = true;
+  for (std::size_t i = 0; i < count; ++i) finite &= std::abs(values[i]) <= std::numeric_limits<double>::max();
+  return finite;
+}
+
+// No reaction is defined at a singular pose.
+void undefined_reactions(int legs, Reactions& reactions) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  for (auto* forces : {&reactions.ball_force, &reactions.chain_joint_force, &reactions.chain_joint_moment}) {
+    for (Vec3& f : *forces) f.setConstant(nan);
+  }
+  for (auto* joints : {&reactions.leg_joint_force, &reactions.leg_joint_moment}) {
+    for (auto& leg : *joints)
+      for (Vec3& f : leg) f.setConstant(nan);
+  }
+  reactions.actuator_force.setConstant(legs, nan);
+}
+
+}  // namespace
+
+Batch::Batch(const Model& model, std::vector<BatchColumn> columns, BatchOptions options)
+    : model_(model), columns_(std::move(columns)), options_(options), data_(model) {
+  for (const BatchColumn& c : columns_) {
+    reactions_ |= c.output->needs == OutputNeeds::reactions;
+    diagnostics_ |= c.output->needs == OutputNeeds::diagnostics;
+    virtual_rates_ |= c.output->needs == OutputNeeds::virtual_rates;
+  }
+}
+
+Status Batch::evaluate(VectorRef q, VectorRef qd, VectorRef qdd, std::size_t index) {
+  Status status = paradyn::evaluate(model_, data_, q, qd, qdd);
+  singular_ = is_singular(status);
+  if (reactions_ && status == Status::ok) status = newton_euler(model_, data_, reactions_values_);
+  kept_ = status == Status::ok || (singular_ && !options_.check);
+  if (!kept_) {
+    if (index < failure_.index) {
+      const int leg = data_.failed_leg;
+      const double measure = !singular_ ? std::numeric_limits<double>::quiet_NaN()
+                             : leg >= 0 ? data_.leg_condition(leg)
+                                        : data_.jacobian_condition;
+      failure_ = {index, leg, status, measure};
+    }
+    return status;
+  }
+  if (reactions_ && singular_) undefined_reactions(model_.legs(), reactions_values_);
+  if (virtual_rates_ && data_.stage >= Stage::velocities) virtual_velocities(model_, data_);
+  if (diagnostics_ || options_.limits) diagnostics(model_, data_, diagnostics_values_);
+  return status;
+}
+
+void Batch::write(const Output& output, double* out) const {
+  if (data_.stage < output.stage) {
+    std::fill(out, out + output.size(model_), std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  output.write({model_, data_, diagnostics_values_, reactions_values_}, out);
+}
+
+bool Batch::run(const double* q, const double* qd, const double* qdd, std::size_t begin, std::size_t end,
+                bool* violated) {
+  const Eigen::Index k = model_.coordinates();
+  using Row = Eigen::Map<const Eigen::VectorXd>;
+  for (std::size_t s = begin; s < end; ++s) {
+    const std::size_t offset = s * static_cast<std::size_t>(k);
+    evaluate(Row(q + offset, k), Row(qd + offset, k), Row(qdd + offset, k), s);
+    if (!kept_) return false;
+    if (options_.limits) {
+      limit_values(model_, *options_.limits, data_, diagnostics_values_, !singular_, limit_values_);
+      limit_report_.add(static_cast<long>(s), limit_values_);
+      violated[s] = limit_values_.violated;
+    }
+    for (BatchColumn& c : columns_) {
+      double* values = c.data + s * c.size;
+      write(*c.output, values);
+      if (!singular_ && c.first_not_finite > s && !all_finite(values, c.size)) c.first_not_finite = s;
+    }
+  }
+  return true;
+}
+
+}  // namespace paradyn

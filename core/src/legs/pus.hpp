@@ -1,0 +1,113 @@
+// The PUS leg's kernel for every stage: actuated slider on the base, Hooke
+// joint on the slider, rod of constant length, ball joint on the platform.
+// Internal to the core; dispatch.hpp reaches it.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "../condition.hpp"
+#include "axial_body.hpp"
+#include "paradyn/chain.hpp"
+#include "paradyn/data.hpp"
+
+namespace paradyn::legs {
+
+// slider, cross, rod: all at the Hooke centre.
+inline LegLayout layout(const PusLeg&) {
+  return {"PUS",
+          {{{"slider", JointType::prismatic, "actuator"},
+            {"cross", JointType::revolute, "hooke_first"},
+            {"rod", JointType::revolute, "hooke_second"}}},
+          1,
+          0,
+          {false, true, true}};
+}
+
+// The kind's keys of LegParameters, defaults resolved and checked; the rod's
+// length is the leg's at home.
+inline PusLeg resolve(const PusLeg&, const LegParameters& p, const std::string& key, double home_length,
+                      const Vec3& home_axis) {
+  using validation::reject;
+  if (!p.axis) reject(key + ".axis", "is required for a PUS leg (the slider's direction)");
+  if (p.closed_length) reject(key + ".closed_length", "is for UPS legs (a PUS leg's rod has a constant length)");
+  PusLeg pus;
+  pus.slider_axis = validation::unit_vector(key + ".axis", *p.axis);
+  pus.rod_length = home_length;
+  const double along = pus.slider_axis.dot(home_axis);
+  if (!(std::abs(along) > 1e-9)) {
+    reject(key, "has its rod perpendicular to its slider at home: the slider cannot move the platform there");
+  }
+  pus.branch = along > 0.0 ? 1.0 : -1.0;
+  validation::require_non_negative(key + ".slider.mass", p.slider_mass);
+  pus.slider_mass = p.slider_mass;
+  pus.rod = axial_body(key + ".rod", p.rod, pus.rod_length);
+  return pus;
+}
+
+inline void zero_terms(const PusLeg& pus, LegChain& c) {
+  c.massive = {pus.slider_mass != 0.0, false, pus.rod.mass != 0.0};
+  c.rotational = {false, false, has_inertia(pus.rod)};
+  c.com_at_origin = {true, true, pus.rod.com == 0.0};
+}
+
+// eq. (9)-(10): where the rod of constant length l meets the slider's line,
+// |d - lambda s| = l: lambda = s.d - branch sqrt((s.d)^2 - |d|^2 + l^2), the
+// root that is zero at home.
+inline Status close_loop(const PusLeg& pus, const Leg& leg, double degenerate, const Vec3& ball, Vec3& hooke_centre,
+                         Vec3& axis, double& stroke) {
+  const Vec3 d = ball - leg.base;
+  const Vec3& s = pus.slider_axis;
+  const double along = s.dot(d);
+  const double discriminant = along * along - (d.squaredNorm() - pus.rod_length * pus.rod_length);
+  if (!(discriminant >= 0.0)) return Status::unreachable_leg;
+  stroke = along - pus.branch * std::sqrt(discriminant);
+  hooke_centre = leg.base + stroke * s;
+  const Vec3 rod = ball - hooke_centre;
+  const double length = rod.norm();
+  if (!(length > degenerate)) return Status::degenerate_leg;
+  axis = rod / length;
+  return Status::ok;
+}
+
+inline void place_bodies(const PusLeg& pus, const Leg& leg, const Vec3& hooke_centre, const Vec3&, const Vec3& n,
+                         const Vec3& second, LegChain& c) {
+  c.origin[0] = c.origin[1] = c.origin[2] = hooke_centre;
+  c.axis[0] = pus.slider_axis;
+  c.axis[1] = leg.hooke_axis;
+  c.axis[2] = second;
+  c.mass[0] = pus.slider_mass;
+  c.mass[1] = 0.0;
+  c.mass[2] = pus.rod.mass;
+  c.com[0].setZero();
+  c.com[1].setZero();
+  c.com[2] = pus.rod.com * n;
+  c.inertia[0].setZero();
+  c.inertia[1].setZero();
+  axial_inertia(pus.rod, n, c.inertia[2]);
+}
+
+// The eq. (14) matrix with its revolute columns over the rod's length.
+inline double leg_condition(const PusLeg& pus, const Data& data, int i) {
+  const Vec3 scale(1.0, 1.0 / pus.rod_length, 1.0 / pus.rod_length);  // the slider, the cross, the rod
+  return detail::scaled_condition(data.leg_system[i], data.leg_system_inverse[i], scale);
+}
+
+// Singular with the rod along the Hooke joint's first axis (sin psi = 0) or
+// perpendicular to the slider (s . n = 0): the nearer of the two to zero.
+inline Status singular_status(const PusLeg& pus, const Data& data, int i) {
+  return std::abs(pus.slider_axis.dot(data.leg_axis[i])) < data.hooke_sine(i) ? Status::singular_slider
+                                                                               : Status::singular_hooke_joint;
+}
+
+inline bool valid_stroke(const PusLeg&, double) { return true; }
+
+template <typename T, typename Lift>
+StrokeSphere<T> stroke_sphere(const PusLeg& pus, const Leg& leg, double stroke, const Lift& lift) {
+  const T s = lift(stroke);
+  const Vec3& a = pus.slider_axis;
+  return {{lift(leg.base(0)) + lift(a(0)) * s, lift(leg.base(1)) + lift(a(1)) * s, lift(leg.base(2)) + lift(a(2)) * s},
+          lift(pus.rod_length)};
+}
+
+}  // namespace paradyn::legs

@@ -1,0 +1,101 @@
+// The UPS leg's kernel for every stage: Hooke joint on the base, actuated
+// prismatic joint along the leg, ball joint on the platform. Internal to
+// the core; dispatch.hpp reaches it.
+#pragma once
+
+#include <string>
+
+#include "../condition.hpp"
+#include "axial_body.hpp"
+#include "paradyn/chain.hpp"
+#include "paradyn/data.hpp"
+
+namespace paradyn::legs {
+
+// cross, cylinder (both at the Hooke centre), piston (from A3).
+inline LegLayout layout(const UpsLeg&) {
+  return {"UPS",
+          {{{"cross", JointType::revolute, "hooke_first"},
+            {"cylinder", JointType::revolute, "hooke_second"},
+            {"piston", JointType::prismatic, "actuator"}}},
+          0,
+          2,
+          {false, true, false}};
+}
+
+// The kind's keys of LegParameters, defaults resolved and checked.
+inline UpsLeg resolve(const UpsLeg&, const LegParameters& p, const std::string& key, double home_length, const Vec3&) {
+  using validation::reject;
+  if (p.axis) reject(key + ".axis", "is for PUS legs (a UPS leg's actuator lies along the leg)");
+  UpsLeg ups;
+  ups.closed_length = p.closed_length.value_or(home_length);
+  validation::require_positive(key + ".closed_length", ups.closed_length);
+  ups.cylinder_length = p.cylinder.length.value_or(ups.closed_length);
+  ups.piston_length = p.piston.length.value_or(ups.closed_length);
+  validation::require_positive(key + ".cylinder.length", ups.cylinder_length);
+  validation::require_positive(key + ".piston.length", ups.piston_length);
+  ups.cylinder = axial_body(key + ".cylinder", p.cylinder, ups.cylinder_length);
+  // Given from the ball joint; the chain measures it from A3.
+  ups.piston = axial_body(key + ".piston", p.piston, ups.piston_length);
+  ups.piston.com = ups.piston_length - ups.piston.com;
+  return ups;
+}
+
+// Which terms of the chain's recursion are exact zeros (chain.hpp).
+inline void zero_terms(const UpsLeg& ups, LegChain& c) {
+  c.massive = {false, ups.cylinder.mass != 0.0, ups.piston.mass != 0.0};
+  c.rotational = {false, has_inertia(ups.cylinder), has_inertia(ups.piston)};
+  c.com_at_origin = {true, ups.cylinder.com == 0.0, ups.piston.com == 0.0};
+}
+
+// eq. (9)-(10): the leg's axis n and stroke lambda32 = |A4 - A1| - closed
+// length, from the ball joint A4. `degenerate`: the length below which the
+// leg has no axis.
+inline Status close_loop(const UpsLeg& ups, const Leg& leg, double degenerate, const Vec3& ball, Vec3& hooke_centre,
+                         Vec3& axis, double& stroke) {
+  const Vec3 d = ball - leg.base;
+  const double length = d.norm();
+  if (!(length > degenerate)) return Status::degenerate_leg;
+  hooke_centre = leg.base;
+  axis = d / length;
+  stroke = length - ups.closed_length;
+  return Status::ok;
+}
+
+// The bodies at the pose: `second` is the cross's second axis Rot(u, phi10) w0.
+inline void place_bodies(const UpsLeg& ups, const Leg& leg, const Vec3& hooke_centre, const Vec3& ball,
+                         const Vec3& n, const Vec3& second, LegChain& c) {
+  c.origin[0] = c.origin[1] = hooke_centre;
+  c.origin[2] = ball - ups.piston_length * n;  // A3
+  c.axis[0] = leg.hooke_axis;
+  c.axis[1] = second;
+  c.axis[2] = n;
+  c.mass[0] = 0.0;
+  c.mass[1] = ups.cylinder.mass;
+  c.mass[2] = ups.piston.mass;
+  c.com[0].setZero();
+  c.com[1] = ups.cylinder.com * n;
+  c.com[2] = ups.piston.com * n;
+  c.inertia[0].setZero();
+  axial_inertia(ups.cylinder, n, c.inertia[1]);
+  axial_inertia(ups.piston, n, c.inertia[2]);
+}
+
+// The singularity measure of the leg's eq. (14) matrix [u x n, w x n, n],
+// whose singular values are (sin psi, 1, 1).
+inline double leg_condition(const UpsLeg&, const Data& data, int i) {
+  return detail::isotropic_but_one_condition(data.hooke_sine(i));
+}
+
+// Singular only with its axis along the Hooke joint's first axis.
+inline Status singular_status(const UpsLeg&, const Data&, int) { return Status::singular_hooke_joint; }
+
+// A stroke the leg can take: one that leaves it a length.
+inline bool valid_stroke(const UpsLeg& ups, double stroke) { return stroke + ups.closed_length > 0.0; }
+
+template <typename T, typename Lift>
+StrokeSphere<T> stroke_sphere(const UpsLeg& ups, const Leg& leg, double stroke, const Lift& lift) {
+  return {{lift(leg.base(0)), lift(leg.base(1)), lift(leg.base(2))}, lift(ups.closed_length) + lift(stroke)};
+}
+
+}  // namespace paradyn::legs

@@ -1,0 +1,109 @@
+// The batch's policy: what a sample's outputs are for each status.
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "paradyn/paradyn.hpp"
+#include "singular_pose.hpp"
+#include "testing.hpp"
+
+namespace paradyn {
+namespace {
+
+// One coordinate z (prismatic along z0) and one UPS leg whose Hooke joint's
+// first axis u = x0: at z = 0 the leg lies along -u, exactly on the Hooke
+// joint's singularity, where positions() cannot finish the leg.
+Model one_leg_robot() {
+  Mechanism m = testing::one_leg_on_z(Vec3(1.0, 0.0, 0.0), Vec3(0.5, 0.0, 0.0), Vec3::UnitX());
+  m.platform.mass = 10.0;
+  m.platform.inertia = Mat3::Identity();
+  m.legs[0].cylinder.mass = 2.0;
+  m.legs[0].piston.mass = 1.0;
+  return Model(m);
+}
+
+struct Columns {
+  std::vector<std::vector<double>> values;
+  std::vector<BatchColumn> columns;
+  Columns(const Model& model, size_t samples) {
+    const std::vector<const Output*> every = select_outputs(model, Method::newton_euler, nullptr);
+    values.resize(every.size());
+    for (size_t c = 0; c < every.size(); ++c) {
+      values[c].assign(samples * every[c]->size(model), -7.0);  // never a value of theirs
+      columns.push_back({every[c], values[c].data(), every[c]->size(model)});
+    }
+  }
+  const std::vector<double>& of(const std::string& name) const {
+    for (size_t c = 0; c < columns.size(); ++c) {
+      if (name == columns[c].output->name) return values[c];
+    }
+    throw std::out_of_range(name);
+  }
+};
+
+TEST(Batch, SampleOnAHookeSingularityGetsNaNForWhatWasNotComputed) {
+  const Model model = one_leg_robot();
+  const std::vector<double> q{1.0, 0.5, 0.0}, qd{0.1, 0.2, 0.3}, qdd{0.0, 1.0, 2.0};
+  Columns out(model, 3);
+  Batch batch(model, out.columns, BatchOptions{false, nullptr});
+  ASSERT_TRUE(batch.run(q.data(), qd.data(), qdd.data(), 0, 3));
+  // Computed: the stroke, |A4 - A1| - closed length (1.118... at home).
+  const double closed = std::hypot(0.5, 1.0);
+  EXPECT_NEAR(out.of("stroke")[2], 0.5 - closed, 1e-15);
+  EXPECT_TRUE(std::isinf(out.of("leg_cond")[2]));
+  // The bodies' points: the piston's end A3 = A4 - piston length n, the
+  // piston as long as the leg at home, n = -x0.
+  EXPECT_NEAR(out.of("piston_joint")[2 * 3], 0.5 + closed, 1e-15);
+  EXPECT_EQ(out.of("piston_joint")[2 * 3 + 1], 0.0);
+  EXPECT_TRUE(std::isfinite(out.of("potential_energy")[2]));
+  // Not computed, whatever the sample before had: NaN.
+  for (const char* name : {"phi10", "phi21", "stroke_rate", "stroke_accel", "force", "power", "jacobian",
+                           "jacobian_cond", "virtual_rates", "kinetic_energy", "ball_force",
+                           "newton_euler_force", "cross_rotation"}) {
+    const std::vector<double>& v = out.of(name);
+    const size_t size = v.size() / 3;
+    for (size_t j = 0; j < size; ++j) EXPECT_TRUE(std::isnan(v[2 * size + j])) << name << "[" << j << "]";
+    EXPECT_TRUE(std::isfinite(v[size])) << name << " of the regular sample before";
+  }
+}
+
+TEST(Batch, CheckedSingularSampleFailsWithItsLegAndMeasure) {
+  const Model model = one_leg_robot();
+  const std::vector<double> q{1.0, 0.5, 0.0}, zero{0.0, 0.0, 0.0};
+  Columns out(model, 3);
+  Batch batch(model, out.columns, BatchOptions{true, nullptr});
+  EXPECT_FALSE(batch.run(q.data(), zero.data(), zero.data(), 0, 3));
+  EXPECT_EQ(batch.failure().index, 2u);
+  EXPECT_EQ(batch.failure().leg, 0);
+  EXPECT_EQ(batch.failure().status, Status::singular_hooke_joint);
+  EXPECT_TRUE(std::isinf(batch.failure().measure));
+}
+
+// Near a singular Jacobian every stage runs: a kept sample has every output,
+// and its measure says how singular it is.
+TEST(Batch, SampleNearASingularJacobianKeepsEveryOutput) {
+  const Model model;
+  const Vec3 pose = testing::singular_pose(model);
+  const std::vector<double> q{pose(0), pose(1), pose(2)}, qd{0.0, 0.01, 0.0}, qdd{0.0, 0.0, 0.0};
+  Columns out(model, 1);
+  Batch batch(model, out.columns, BatchOptions{false, nullptr});
+  ASSERT_TRUE(batch.run(q.data(), qd.data(), qdd.data(), 0, 1));
+  EXPECT_GT(out.of("jacobian_cond")[0], model.singularity_condition());
+  for (const char* name : {"stroke_rate", "stroke_accel", "force", "power"}) {
+    for (double v : out.of(name)) EXPECT_FALSE(std::isnan(v)) << name;
+  }
+}
+
+TEST(Batch, UnknownOutputAndMethodAreNamed) {
+  const Model model;
+  const std::vector<std::string> names{"stroke", "nonsense"};
+  EXPECT_THROW(select_outputs(model, Method::virtual_powers, &names), std::invalid_argument);
+  const std::vector<std::string> reaction{"ball_force"};
+  EXPECT_THROW(select_outputs(model, Method::virtual_powers, &reaction), std::invalid_argument);
+  EXPECT_EQ(select_outputs(model, Method::newton_euler, &reaction).size(), 1u);
+  EXPECT_THROW(method_named("lagrange"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace paradyn
