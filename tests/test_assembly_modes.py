@@ -68,7 +68,7 @@ def test_the_gough_stewart_search_finds_home_and_only_poses_of_its_leg_lengths(g
         strokes = strokes_of(robot, q)[0]
         modes = paradyn.assembly_modes(robot, strokes)
         assert modes.method == "newton" and not modes.complete and not modes.certified.any()
-        assert modes.starts == paradyn.workspace.ASSEMBLY_SEARCH_STARTS == 4000
+        assert modes.starts == paradyn.assembly.ASSEMBLY_SEARCH_STARTS == 4000
         assert modes.bounded and not modes.full  # starts over a proven box; the list has room
         assert modes.coordinates == ("x", "y", "z", "yaw", "pitch", "roll")
         for mode in modes.q:

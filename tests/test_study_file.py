@@ -318,7 +318,7 @@ def test_a_six_coordinate_member_s_workspace_volume_is_its_constant_orientation_
     document = tomllib.loads((EXAMPLES / "gough_stewart.toml").read_text(encoding="utf-8"))
     document["platform"]["mass"] = 40.0
     robot = paradyn.Robot.from_config(paradyn.io.config.config_from_document(document, label="gough_stewart.toml"))
-    limits = {key: getattr(study.base_config.limits, key) for key in paradyn.workspace.LIMIT_KEYS}
+    limits = {key: getattr(study.base_config.limits, key) for key in paradyn.limits.LIMIT_KEYS}
     assert limits["force_max"] is not None  # the preset's: the map's statics honour it
     ws = paradyn.workspace_map(robot, np.linspace(-0.3, 0.3, 7), np.linspace(-0.3, 0.3, 7), np.linspace(0.8, 1.3, 6),
                                0.1, 0.0, -0.05, **limits)

@@ -1,5 +1,6 @@
-"""Tests of paradyn.workspace: forward kinematics, assembly modes, forward
-rates and workspace maps, against the inverse model."""
+"""Tests of paradyn.forward, paradyn.assembly and paradyn.workspace: forward
+kinematics, assembly modes, forward rates and workspace maps, against the
+inverse model."""
 
 import math
 
@@ -9,7 +10,7 @@ import pytest
 import paradyn
 from paradyn import _core
 from paradyn.errors import ConfigError, MotionError, PoseError
-from paradyn.workspace import default_limits, resolve_limits
+from paradyn.limits import default_limits, resolve_limits
 
 from conftest import random_parameters
 

@@ -23,7 +23,7 @@ def presets():
 
 def preset_limits(name):
     config = paradyn.load_config(EXAMPLES / f"{name}.toml")
-    return {key: getattr(config.limits, key) for key in paradyn.workspace.LIMIT_KEYS}
+    return {key: getattr(config.limits, key) for key in paradyn.limits.LIMIT_KEYS}
 
 
 def test_an_unlimited_box_inside_the_workspace_is_its_volume(presets):

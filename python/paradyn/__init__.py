@@ -9,13 +9,15 @@ power.
 """
 
 from .errors import ConfigError, LimitError, MotionError, ParadynError, PoseError, SingularityError
-from .limits import Limits
+from .limits import Limits, default_limits
 from .io.config import Config, config_from_document, load_config
 from .io.motion_csv import read_motion_csv
 from .mechanism import Mechanism
 from .motion import Motion, cosine_motion, motion_from_arrays
 from .robot import METHODS, OUTPUTS, REACTIONS, Results, Robot
-from .workspace import assembly_modes, default_limits, forward_kinematics, forward_rates, workspace_map
+from .assembly import assembly_modes
+from .forward import forward_kinematics, forward_rates
+from .workspace import workspace_map
 
 __version__ = "0.1.0"
 

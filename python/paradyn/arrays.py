@@ -38,6 +38,25 @@ def real_array(name, value):
         raise MotionError(f"{name}: expected an array of real numbers ({reason})") from None
 
 
+def vectors(name, value, width) -> tuple[np.ndarray, bool]:
+    """`value` as a C-contiguous (N, width) float64 array, and whether it was
+    one (width,) vector (then N = 1).
+
+    Raises
+    ------
+    MotionError
+        ``<name>: expected shape (width,) or (N, width), got <shape>``, or as
+        :func:`real_array`.
+    """
+    array = real_array(name, value)
+    single = array.shape == (width,)
+    if single:
+        array = array.reshape(1, width)
+    if array.ndim != 2 or array.shape[1] != width:
+        raise MotionError(f"{name}: expected shape ({width},) or (N, {width}), got {np.shape(value)}")
+    return array, single
+
+
 def check_finite(name, array, error=MotionError):
     """Raise `error` at the first NaN or infinity of `array`, naming its index.
 

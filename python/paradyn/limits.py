@@ -17,6 +17,9 @@ reports)::
 A singular pose (the singularity measure of the Jacobian or of a leg's
 Hooke-joint system above ``singularity_condition``, docs/method.md) is
 refused by the model itself, whatever ``on_limit`` says.
+
+The forward kinematics, assembly-mode and workspace functions take the same
+bounds as keyword arguments (:data:`LIMIT_KEYS`, :func:`resolve_limits`).
 """
 
 from __future__ import annotations
@@ -27,10 +30,13 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from . import _core
-from .errors import LimitError
+from .errors import ConfigError, LimitError
 
 BOUNDS = ("stroke_min", "stroke_max", "force_max", "hooke_angle_max", "ball_angle_max", "platform_tilt_max")
 """The limits' keys, as the core names them."""
+
+LIMIT_KEYS = BOUNDS
+"""The limits the workspace functions take as keyword arguments (m, rad, N)."""
 
 # limit -> (what it bounds, unit, "below" or "above")
 _WORDING = {
@@ -105,6 +111,59 @@ class Limits:
     def checked(self) -> bool:
         """Whether any bound is set."""
         return any(getattr(self, name) is not None for name in BOUNDS)
+
+
+def default_limits(robot) -> dict:
+    """The joint limits used where none is given: none. paradyn checks only
+    the limits you set (a config's ``[limits]``, or the workspace functions'
+    keyword arguments).
+
+    Returns
+    -------
+    dict
+        ``{key: value}`` for every key of :data:`LIMIT_KEYS`: ``-inf`` for
+        ``stroke_min``, ``inf`` for the others (no bound).
+    """
+    return {key: -math.inf if key == "stroke_min" else math.inf for key in LIMIT_KEYS}
+
+
+def resolve_limits(robot=None, **given) -> Limits:
+    """The limits the workspace functions check: `given`, the rest unchecked.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Unused: the limits do not depend on the robot.
+    **given : float or None
+        Any of :data:`LIMIT_KEYS` (m, rad, N); None or an infinite bound is
+        not checked.
+
+    Returns
+    -------
+    Limits
+
+    Raises
+    ------
+    ConfigError
+        For an unknown key or a bad value, naming its ``limits.`` key.
+    """
+    values = {}
+    for key, value in given.items():
+        if key not in LIMIT_KEYS:
+            raise ConfigError(f"limits.{key}: unknown limit (expected one of {', '.join(LIMIT_KEYS)})")
+        if value is None:
+            continue
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+            raise ConfigError(f"limits.{key}: expected a number, got {type(value).__name__}")
+        value = float(value)
+        if math.isnan(value):
+            raise ConfigError(f"limits.{key}: expected a number, got {value!r}")
+        if not math.isinf(value):
+            values[key] = value
+    try:
+        return Limits(**values)
+    except ValueError as error:
+        raise ConfigError(str(error)) from None
 
 
 def _where(t, index, leg):

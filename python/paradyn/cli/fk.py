@@ -6,7 +6,8 @@ import math
 import numpy as np
 
 from ..errors import ParadynError
-from ..workspace import ASSEMBLY_SEARCH_STARTS, assembly_modes, forward_kinematics
+from ..assembly import ASSEMBLY_SEARCH_STARTS, assembly_modes
+from ..forward import forward_kinematics
 from .common import FORMATTER, finite_number, load, positive_integer
 
 _FK_DESCRIPTION = f"""\

@@ -11,7 +11,8 @@ import numpy as np
 from ..errors import ParadynError
 from ..io.workspace_csv import write_workspace_csv
 from ..viz.workspace_plots import over_orientations, save_workspace_plots
-from ..workspace import resolve_limits, slice_axis, workspace_map
+from ..limits import resolve_limits
+from ..workspace import slice_axis, workspace_map
 from .common import FORMATTER, add_config_argument, finite_number, load, output_folder
 
 DEFAULT_OUT = "paradyn-workspace"

@@ -18,9 +18,10 @@ import numpy as np
 
 from ..errors import ConfigError, PoseError, SingularityError
 from ..io.config import config_from_document
+from ..limits import LIMIT_KEYS
 from ..robot import Robot
 from ..runner import MotionSource
-from ..workspace import LIMIT_KEYS, workspace_map
+from ..workspace import workspace_map
 from .objectives import LIMIT_FLAGS, OBJECTIVES, Evaluation
 from .spec import with_values
 
