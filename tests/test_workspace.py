@@ -11,6 +11,7 @@ import paradyn
 from paradyn import _core
 from paradyn.errors import ConfigError, MotionError, PoseError
 from paradyn.limits import default_limits, resolve_limits
+from paradyn.workspace import default_slices, grid_axes, line_at_home, slice_maps
 
 from conftest import random_parameters
 
@@ -365,3 +366,58 @@ def test_bad_grids(paper_robot):
         paradyn.workspace_map(paper_robot, [np.nan], [0.0], [0.0])
     with pytest.raises(MotionError, match="at most"):
         paradyn.workspace_map(paper_robot, np.linspace(0, 1, 1000), np.linspace(0, 1, 100), np.linspace(0, 1, 100))
+
+
+# --- the default grid of ``paradyn workspace`` --------------------------------
+
+def test_the_paper_robot_s_default_grid_reaches_the_highest_pose(paper_robot):
+    """z from 0 to the highest the legs reach within stroke_max: above it the
+    inverse model finds no orientation within the stroke limit; alpha1,
+    alpha2 symmetric about home."""
+    z, alpha1, alpha2 = grid_axes(paper_robot, points=(11, 13), half_angle=math.radians(60), stroke_max=0.75)
+    assert len(z) == 11 and z[0] == 0.0 and len(alpha1) == len(alpha2) == 13
+    np.testing.assert_allclose(alpha1, -alpha1[::-1], rtol=0, atol=1e-15)
+    assert alpha1[-1] == math.radians(60) and np.array_equal(alpha1, alpha2)
+    alpha = np.radians(np.linspace(-90, 90, 61))
+    level = paradyn.workspace_map(paper_robot, np.linspace(1.0, z[-1], 200), 0.0, 0.0, statics=False,
+                                  stroke_max=0.75)
+    assert level.reachable.any()  # the bound is above the level platform's reach, not far above it
+    assert level.slice_range[1] > 0.85 * z[-1]
+    above = paradyn.workspace_map(paper_robot, z[-1] + np.array([1e-9, 0.01, 0.1]), alpha, alpha, statics=False,
+                                  stroke_max=0.75)
+    assert not above.reachable.any() and (above.status == 0).any()
+    assert grid_axes(paper_robot, points=(3, 3))[0][-1] > z[-1]  # no stroke_max: up to the closed length
+
+
+def test_given_ranges_and_fixed_coordinates_of_a_grid(paper_robot):
+    z, alpha1, alpha2 = grid_axes(paper_robot, {2: 0.1}, {0: (0.5, 1.5)}, points=(5, 7))
+    np.testing.assert_array_equal(z, np.linspace(0.5, 1.5, 5))
+    np.testing.assert_array_equal(alpha2, [0.1])
+    assert alpha1[0] == -alpha1[-1] == -math.pi / 2 and len(alpha1) == 7
+    with pytest.raises(MotionError, match="^fixed: every coordinate"):
+        grid_axes(paper_robot, {0: 1.0, 1: 0.0, 2: 0.0})
+    with pytest.raises(MotionError, match="^ranges: alpha2 is fixed, not mapped$"):
+        grid_axes(paper_robot, {2: 0.0}, {2: (-0.1, 0.1)})
+    with pytest.raises(ConfigError, match="limits.stroke_mx: unknown limit"):
+        grid_axes(paper_robot, stroke_mx=0.5)
+
+
+def test_slices_and_the_line_at_home_of_a_map(paper_robot):
+    """A slice with the grid's own plane values is the grid's slice, computed
+    again; default slices lie inside the reachable range, to the centimetre."""
+    axes = grid_axes(paper_robot, points=(9, 11), **DESIGN_LIMITS)
+    grid = paradyn.workspace_map(paper_robot, *axes, **DESIGN_LIMITS)
+    values = default_slices(grid)
+    low, high = grid.slice_range
+    assert len(values) == 4 and low < values[0] < values[1] < values[2] < values[3] < high
+    assert all(abs(100 * v - round(100 * v)) < 1e-9 for v in values)
+    slices = slice_maps(paper_robot, grid, [axes[0][3], axes[0][5]], points=11, **DESIGN_LIMITS)
+    for one, i in zip(slices, (3, 5)):
+        assert one.reachable.shape == (1, 11, 11) and one.slice_axis == 0 and one.plane == (1, 2)
+        np.testing.assert_array_equal(one.reachable[0], grid.reachable[i])
+        np.testing.assert_array_equal(one.payload[0], grid.payload[i])
+    line = line_at_home(paper_robot, grid, **DESIGN_LIMITS)
+    assert line.reachable.shape == (20 * 9, 1, 1) and line.axes[1].tolist() == line.axes[2].tolist() == [0.0]
+    assert line.axes[0][0] == axes[0][0] and line.axes[0][-1] == axes[0][-1] and np.isnan(line.payload).all()
+    nothing = paradyn.workspace_map(paper_robot, np.linspace(0.0, 0.001, 5), 0.5, [0.5, 0.6], stroke_max=-0.7)
+    assert not nothing.reachable.any() and default_slices(nothing)[0] == 0.0  # in the grid's range

@@ -10,6 +10,7 @@ import pytest
 
 import paradyn
 from paradyn.errors import MotionError, PoseError
+from paradyn.workspace import default_slices, grid_axes
 from test_workspace import within_every_limit
 
 EXAMPLES = pathlib.Path(__file__).resolve().parent.parent / "examples"
@@ -80,6 +81,35 @@ def test_a_slice_keeps_its_own_coordinate(presets):
     one = paradyn.workspace_map(robot, angles, angles, robot.home[2], statics=False, slice_along="tube")
     assert one.slice_axis == 2 and one.plane == (0, 1) and one.volume_unit == "rad^2"
     np.testing.assert_array_equal(one.reachable[:, :, 0], grid.reachable[:, :, 2])
+
+
+@pytest.mark.parametrize("name, fixed", [("tricept", {}), ("pus3_paper_leg", {}),
+                                         ("gough_stewart", {3: 0.0, 4: 0.0, 5: 0.0}),
+                                         ("gough_stewart", {0: 0.0, 1: 0.0, 2: 1.05})])
+def test_the_default_grid_holds_the_workspace(presets, name, fixed):
+    """The scanned default ranges hold every reachable pose of a grid twice
+    as wide, and reach no further than two scan steps beyond them."""
+    robot = presets[name]
+    limits = preset_limits(name)
+    axes = grid_axes(robot, fixed, points=(9, 11), **limits)
+    size = robot.model.characteristic_length
+    mapped = [j for j in range(len(axes)) if j not in fixed]
+    assert [len(axes[j]) for j in fixed] == [1] * len(fixed)
+    wide = list(axes)
+    for j in mapped:
+        half = math.pi / 2 if robot.joint_types[j] == "revolute" else 4.0 * size
+        wide[j] = robot.home[j] + np.linspace(-half, half, 61)
+    w = paradyn.workspace_map(robot, *wide, statics=False, **limits)
+    assert w.reachable.any()
+    for j in mapped:
+        along = w.axes[j][w.reachable.any(axis=tuple(a for a in range(len(axes)) if a != j))]
+        assert axes[j][0] <= along[0] and along[-1] <= axes[j][-1], robot.coordinates[j]
+        if robot.joint_types[j] == "prismatic":
+            step = 2 * 2.0 * size / 20  # the scan's: home +- 2 L_c in 21 values
+            assert axes[j][0] >= along[0] - 3 * step - 1e-3 and axes[j][-1] <= along[-1] + 3 * step + 1e-3
+    values = default_slices(paradyn.workspace_map(robot, *axes, statics=False, **limits))
+    if robot.joint_types[w.slice_axis] == "revolute":  # to the degree
+        assert all(abs(math.degrees(v) - round(math.degrees(v))) < 1e-9 for v in values)
 
 
 def test_bad_grids_name_the_coordinates(presets):

@@ -1,13 +1,15 @@
 """Workspace maps: the reachable poses and their quality measures on a grid
-of poses, and the volume and slices of the reachable set.
+of poses, the volume and slices of the reachable set, and the default grid
+of ``paradyn workspace``.
 
 The math is in the C++ core (docs/workspace.md); this module checks the
 arguments, calls it over threads and returns numpy arrays::
 
-    >>> import numpy as np, paradyn
+    >>> import paradyn
+    >>> from paradyn.workspace import grid_axes
     >>> robot = paradyn.Robot()
-    >>> alpha = np.linspace(-1.5, 1.5, 13)
-    >>> paradyn.workspace_map(robot, np.linspace(0.0, 2.0, 11), alpha, alpha).volume_unit
+    >>> grid = paradyn.workspace_map(robot, *grid_axes(robot, points=(11, 13)))
+    >>> grid.volume_unit
     'm rad^2'
 
 Poses are the robot's coordinates ``q`` (:attr:`paradyn.Robot.coordinates`).
@@ -356,3 +358,197 @@ def workspace_map(robot, *axes, stroke_min=None, stroke_max=None, hooke_angle_ma
         jacobian_singular=jacobian_singular, hooke_singular=hooke_singular,
     )
 
+
+PRESCAN_POINTS = 21
+"""Values along each coordinate of the scan that finds a default range (:func:`grid_axes`)."""
+
+
+def grid_axes(robot, fixed=None, ranges=None, *, points=(41, 61), half_angle=math.pi / 2, **limits) -> tuple:
+    """The axes of a workspace grid, for :func:`workspace_map`: the default
+    grid of ``paradyn workspace``.
+
+    The coordinates not `fixed` are mapped, each over its range in `ranges`
+    or else a default one: for the paper's robot ``z`` from 0 to the highest
+    the legs reach with strokes up to ``stroke_max`` (not set: up to their
+    closed length) and ``alpha1, alpha2`` in +- `half_angle`; for any other
+    member the box around the reachable poses of a scan of
+    :data:`PRESCAN_POINTS` values per mapped coordinate, over home +-
+    `half_angle` for a revolute one and, for a prismatic one, home +- 2
+    characteristic lengths doubled until the box holds them (up to 64), two
+    scan steps wider, out to the millimetre or the degree (within home +-
+    `half_angle`); the scan's box when none is reachable.
+
+    Parameters
+    ----------
+    robot : Robot
+    fixed : dict, optional
+        ``{coordinate index: value}`` (m, rad) of the coordinates the map
+        does not vary; default none.
+    ranges : dict, optional
+        ``{coordinate index: (low, high)}`` (m, rad) of mapped coordinates.
+    points : (int, int), optional
+        Values along the slice coordinate (:func:`slice_axis` of the mapped
+        ones) and along each of the others.
+    half_angle : float, optional
+        Default half range of a revolute coordinate around home (rad).
+    **limits : float or None
+        The limits of :func:`workspace_map`, for the default ranges.
+
+    Returns
+    -------
+    tuple of ndarray
+        One axis per coordinate, increasing; a fixed coordinate's of its one
+        value.
+
+    Raises
+    ------
+    MotionError
+        When every coordinate is fixed, or a range is of a fixed one.
+    ConfigError
+        For an invalid limit, naming its ``limits.`` key.
+    """
+    fixed, ranges = fixed or {}, dict(ranges or {})
+    names = robot.coordinates
+    mapped = [j for j in range(len(names)) if j not in fixed]
+    if not mapped:
+        raise MotionError(f"fixed: every coordinate ({', '.join(names)}) is fixed; a map varies at least one")
+    for j in ranges:
+        if j not in mapped:
+            raise MotionError(f"ranges: {names[j]} is fixed, not mapped")
+    if robot.is_paper:
+        top = _paper_top_height(robot, resolve_limits(robot, **limits).stroke_max)
+        for j in mapped:
+            revolute = robot.joint_types[j] == "revolute"
+            ranges.setdefault(j, (robot.home[j] - half_angle, robot.home[j] + half_angle) if revolute else (0.0, top))
+    pending = [j for j in mapped if j not in ranges]
+    cut = slice_axis(robot, mapped)
+    count = {j: points[0] if j == cut else points[1] for j in mapped}
+    axes = [np.array([fixed[j]]) if j in fixed else None for j in range(len(names))]
+    for j, (low, high) in ranges.items():
+        axes[j] = _spread(low, high, count[j])
+    if pending:
+        for j, (low, high) in _scanned_ranges(robot, axes, pending, half_angle, limits).items():
+            axes[j] = _spread(low, high, count[j])
+    return tuple(axes)
+
+
+def _paper_top_height(robot, stroke_max):
+    """Highest z any pose of the paper's robot can have with every stroke <=
+    `stroke_max` (None: a single-stage cylinder's stroke, at most its closed
+    length): |G - A1| <= l4 + L."""
+    paper = robot.model.paper
+    closed = float(robot.model.closed_length[0])
+    longest = closed + (closed if stroke_max is None else stroke_max)
+    return math.sqrt(max((paper.platform_radius + longest) ** 2 - paper.base_radius ** 2, 0.0))
+
+
+def _spread(low, high, n):
+    """`n` values from `low` to `high`; a range symmetric about 0 (the
+    paper's alpha1, alpha2) as `high` times ``linspace(-1, 1, n)``."""
+    return high * np.linspace(-1.0, 1.0, n) if low == -high else np.linspace(low, high, n)
+
+
+def _scanned_ranges(robot, axes, pending, half_angle, limits):
+    """Default ranges of the coordinates `pending` (`axes`: the others',
+    None for the pending), by the scan of :func:`grid_axes`."""
+    size = robot.model.characteristic_length
+    revolute = {j: robot.joint_types[j] == "revolute" for j in pending}
+    half = {j: half_angle if revolute[j] else 2.0 * size for j in pending}
+    while True:
+        scan = [np.linspace(axis[0], axis[-1], PRESCAN_POINTS) if axis is not None and len(axis) > 1 else axis
+                for axis in axes]
+        for j in pending:
+            scan[j] = robot.home[j] + np.linspace(-half[j], half[j], PRESCAN_POINTS)
+        reachable = workspace_map(robot, *scan, statics=False, **limits).reachable
+        if not reachable.any():
+            return {j: (scan[j][0], scan[j][-1]) for j in pending}
+        ranges, wider = {}, False
+        for j in pending:
+            along = np.flatnonzero(reachable.any(axis=tuple(a for a in range(len(scan)) if a != j)))
+            if not revolute[j] and (along[0] == 0 or along[-1] == PRESCAN_POINTS - 1) and half[j] < 64.0 * size:
+                half[j] *= 2.0
+                wider = True
+            step = scan[j][1] - scan[j][0]
+            low, high = scan[j][along[0]] - 2.0 * step, scan[j][along[-1]] + 2.0 * step
+            if revolute[j]:
+                low = max(math.radians(math.floor(math.degrees(low))), scan[j][0])
+                high = min(math.radians(math.ceil(math.degrees(high))), scan[j][-1])
+            else:
+                low, high = math.floor(1e3 * low) / 1e3, math.ceil(1e3 * high) / 1e3
+            ranges[j] = (low, high)
+        if not wider:
+            return ranges
+
+
+def default_slices(grid) -> list:
+    """Four values of `grid`'s slice coordinate to draw slices at: evenly
+    inside its reachable range (:attr:`WorkspaceMap.slice_range`; none
+    reachable: the grid's), to the centimetre or the degree (m, rad)."""
+    cut = grid.slice_axis
+    low, high = grid.slice_range
+    if math.isnan(low):
+        low, high = grid.axes[cut][0], grid.axes[cut][-1]
+    values = np.linspace(low, high, 6)[1:-1]
+    if grid.joint_types[cut] == "revolute":
+        return [math.radians(round(math.degrees(v))) for v in values]
+    return [round(v, 2) for v in values]
+
+
+def slice_maps(robot, grid, values, points=181, **limits) -> list:
+    """Maps of single slices of `grid`: one at each of `values` of its slice
+    coordinate, over the ranges of its :attr:`~WorkspaceMap.plane` with
+    `points` values each, the other coordinates as in `grid` (with statics).
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot `grid` maps.
+    grid : WorkspaceMap
+    values : sequence of float
+        Values of the slice coordinate (m, rad).
+    points : int, optional
+        Values along each plane coordinate.
+    **limits : float or None
+        The limits of :func:`workspace_map`.
+
+    Returns
+    -------
+    list of WorkspaceMap
+    """
+    fine = {j: _spread(grid.axes[j][0], grid.axes[j][-1], points) for j in grid.plane}
+    name = grid.coordinates[grid.slice_axis]
+    return [workspace_map(robot, *_along_slice(grid, v, fine), slice_along=name, **limits) for v in values]
+
+
+def line_at_home(robot, grid, **limits):
+    """The map along `grid`'s slice coordinate, 20 times finer, with its
+    :attr:`~WorkspaceMap.plane` coordinates at home and without statics
+    (the paper's robot: the level platform), for the slice coordinate's
+    reachable range there.
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot `grid` maps.
+    grid : WorkspaceMap
+    **limits : float or None
+        The limits of :func:`workspace_map`.
+
+    Returns
+    -------
+    WorkspaceMap
+    """
+    axis = grid.axes[grid.slice_axis]
+    at_home = {j: np.array([robot.home[j]]) for j in grid.plane}
+    line = np.linspace(axis[0], axis[-1], 20 * len(axis))
+    return workspace_map(robot, *_along_slice(grid, line, at_home), statics=False, **limits)
+
+
+def _along_slice(grid, values, plane):
+    """`grid`'s axes with the slice coordinate at `values` and the plane
+    coordinates' axes from `plane` ({index: axis})."""
+    axes = list(grid.axes)
+    axes[grid.slice_axis] = np.atleast_1d(values)
+    for j, axis in plane.items():
+        axes[j] = axis
+    return axes

@@ -11,13 +11,10 @@ import numpy as np
 from ..errors import ParadynError
 from ..io.workspace_csv import write_workspace_csv
 from ..viz.workspace_plots import over_orientations, save_workspace_plots
-from ..limits import resolve_limits
-from ..workspace import slice_axis, workspace_map
+from ..workspace import PRESCAN_POINTS, default_slices, grid_axes, line_at_home, slice_maps, workspace_map
 from .common import FORMATTER, add_config_argument, finite_number, load, output_folder
 
 DEFAULT_OUT = "paradyn-workspace"
-PRESCAN_POINTS = 21
-"""Values along each prismatic coordinate of the scan that finds its default range."""
 
 _WORKSPACE_DESCRIPTION = f"""\
 Map the workspace of the robot of CONFIG (default: the paper's example): the
@@ -97,16 +94,6 @@ def add_command(commands):
     ws.set_defaults(command=run_workspace)
 
 
-def _top_height(robot, limits):
-    """Highest z any pose of the paper's robot can have with every stroke <=
-    stroke_max (not set: a single-stage cylinder's stroke, at most its closed
-    length): |G - A1| <= l4 + L."""
-    paper = robot.model.paper
-    closed = float(robot.model.closed_length[0])
-    longest = closed + (closed if limits.stroke_max is None else limits.stroke_max)
-    return math.sqrt(max((paper.platform_radius + longest) ** 2 - paper.base_radius ** 2, 0.0))
-
-
 def _in_unit(joint, value):
     """A command-line value (m, deg) of a coordinate of this joint type in SI (m, rad)."""
     return math.radians(value) if joint == "revolute" else value
@@ -119,12 +106,6 @@ def _shown(joint, value):
 
 def _unit(joint):
     return "deg" if joint == "revolute" else "m"
-
-
-def _spread(low, high, n):
-    """`n` values from `low` to `high`; exactly symmetric when ``low == -high``
-    (the paper's alpha1, alpha2: +- --alpha-max)."""
-    return high * np.linspace(-1.0, 1.0, n) if low == -high else np.linspace(low, high, n)
 
 
 def _assignments(option, text, names, allowed, what, parse):
@@ -189,45 +170,9 @@ def _fixed_coordinates(robot, args):
     return fixed
 
 
-def _scanned_ranges(robot, axes, pending, given, half_angle):
-    """Default ranges of the coordinates `pending`: the box around the
-    reachable poses of a scan of PRESCAN_POINTS values per mapped coordinate
-    (`axes`: the others' ranges, None for the pending) over home +-
-    `half_angle` for a revolute coordinate and, for a prismatic one, home +-
-    2 characteristic lengths widened until the box holds them (up to 64),
-    two scan steps wider, out to the millimetre or the degree (within home
-    +- `half_angle`). The scan's box when none is reachable."""
-    size = robot.model.characteristic_length
-    revolute = {j: robot.joint_types[j] == "revolute" for j in pending}
-    half = {j: half_angle if revolute[j] else 2.0 * size for j in pending}
-    while True:
-        scan = [np.linspace(axis[0], axis[-1], PRESCAN_POINTS) if axis is not None and len(axis) > 1 else axis
-                for axis in axes]
-        for j in pending:
-            scan[j] = robot.home[j] + np.linspace(-half[j], half[j], PRESCAN_POINTS)
-        reachable = workspace_map(robot, *scan, statics=False, **given).reachable
-        if not reachable.any():
-            return {j: (scan[j][0], scan[j][-1]) for j in pending}
-        ranges, wider = {}, False
-        for j in pending:
-            along = np.flatnonzero(reachable.any(axis=tuple(a for a in range(len(scan)) if a != j)))
-            if not revolute[j] and (along[0] == 0 or along[-1] == PRESCAN_POINTS - 1) and half[j] < 64.0 * size:
-                half[j] *= 2.0
-                wider = True
-            step = scan[j][1] - scan[j][0]
-            low, high = scan[j][along[0]] - 2.0 * step, scan[j][along[-1]] + 2.0 * step
-            if revolute[j]:
-                low = max(math.radians(math.floor(math.degrees(low))), scan[j][0])
-                high = min(math.radians(math.ceil(math.degrees(high))), scan[j][-1])
-            else:
-                low, high = math.floor(1e3 * low) / 1e3, math.ceil(1e3 * high) / 1e3
-            ranges[j] = (low, high)
-        if not wider:
-            return ranges
-
-
-def _grid_axes(robot, args, fixed, given, limits):
-    """The grid's axes (SI), one per coordinate: fixed ones of one value."""
+def _ranges(robot, args, fixed):
+    """{coordinate index: (low, high)} in SI of the mapped coordinates given
+    by --range and --z-range."""
     names = robot.coordinates
     mapped = [j for j in range(len(names)) if j not in fixed]
     ranges = {}
@@ -242,24 +187,7 @@ def _grid_axes(robot, args, fixed, given, limits):
         if not low < high:
             raise ParadynError(f"--z-range: ZMIN must be below ZMAX, got {low:g} {high:g}")
         ranges[names.index("z")] = (low, high)
-    cut = slice_axis(robot, mapped)
-    n_slice, n_plane = args.points
-    count = {j: n_slice if j == cut else n_plane for j in mapped}
-    axes = [np.array([fixed[j]]) if j in fixed else None for j in range(len(names))]
-    half = math.radians(args.alpha_max)
-    for j in mapped:  # given ranges, and the paper's robot's defaults; a scan finds the others
-        if j in ranges:
-            low, high = (_in_unit(robot.joint_types[j], v) for v in ranges[j])
-        elif robot.is_paper:
-            low, high = (robot.home[j] - half, robot.home[j] + half) if robot.joint_types[j] == "revolute" else \
-                (0.0, _top_height(robot, limits))
-        else:
-            continue
-        axes[j] = _spread(low, high, count[j])
-    pending = [j for j in mapped if axes[j] is None]
-    for j, (low, high) in _scanned_ranges(robot, axes, pending, given, half).items() if pending else ():
-        axes[j] = _spread(low, high, count[j])
-    return axes, cut
+    return {j: tuple(_in_unit(robot.joint_types[j], v) for v in interval) for j, interval in ranges.items()}
 
 
 def run_workspace(args) -> int:
@@ -271,30 +199,16 @@ def run_workspace(args) -> int:
     if not args.alpha_max > 0:
         raise ParadynError(f"--alpha-max: must be positive, got {args.alpha_max:g}")
     started = time.perf_counter()
-    limits = resolve_limits(robot, **given)
     fixed = _fixed_coordinates(robot, args)
-    axes, cut = _grid_axes(robot, args, fixed, given, limits)
-    name = robot.coordinates[cut]
+    axes = grid_axes(robot, fixed, _ranges(robot, args, fixed), points=args.points,
+                     half_angle=math.radians(args.alpha_max), **given)
     grid = workspace_map(robot, *axes, **given)
     elapsed = time.perf_counter() - started
-    plane = grid.plane
-
-    def along_slice(values, others):
-        """Axes with the slice coordinate at `values` and the plane at `others`."""
-        line = list(axes)
-        line[cut] = np.atleast_1d(values)
-        for j, value in others.items():
-            line[j] = value
-        return line
-
-    at_home = {j: np.array([robot.home[j]]) for j in plane}
-    lo, hi = axes[cut][0], axes[cut][-1]
-    level = workspace_map(robot, *along_slice(np.linspace(lo, hi, 20 * len(axes[cut])), at_home), statics=False,
-                          **given)
-    values = ([_in_unit(robot.joint_types[cut], v) for v in args.slices] if args.slices else _default_slices(robot, grid))
-    fine = {j: _spread(axes[j][0], axes[j][-1], args.slice_points) for j in plane}
-    slices = [workspace_map(robot, *along_slice(v, fine), slice_along=name, **given) for v in values]
-    home = workspace_map(robot, *(np.array([x]) for x in robot.home), **given)
+    level = line_at_home(robot, grid, **given)
+    cut = grid.slice_axis
+    values = [_in_unit(robot.joint_types[cut], v) for v in args.slices] if args.slices else default_slices(grid)
+    slices = slice_maps(robot, grid, values, args.slice_points, **given)
+    home = workspace_map(robot, *robot.home, **given)
 
     out = output_folder(args.out)
 
@@ -333,19 +247,6 @@ def _grid_text(robot, grid):
     if extent(a) == extent(b):
         return text + f"{names[a]}, {names[b]} {extent(a)} ({len(grid.axes[a])} values each)"
     return text + f"{names[a]} {extent(a)}, {names[b]} {extent(b)} ({len(grid.axes[a])} values each)"
-
-
-def _default_slices(robot, grid):
-    """Four values evenly inside the reachable range of the slice coordinate
-    (or the grid's), to the centimetre or the degree."""
-    cut = grid.slice_axis
-    low, high = grid.slice_range
-    if math.isnan(low):
-        low, high = grid.axes[cut][0], grid.axes[cut][-1]
-    values = np.linspace(low, high, 6)[1:-1]
-    if robot.joint_types[cut] == "revolute":
-        return [math.radians(round(math.degrees(v))) for v in values]
-    return [round(v, 2) for v in values]
 
 
 def summary(grid, level, home, gravity):
