@@ -163,7 +163,7 @@ def test_workspace_prints_the_summary(workspace_run):
     assert lines[1].startswith("grid: z 0 .. 2.049 m (11 values), alpha1, alpha2 -90 .. 90 deg (13 values each)")
     assert lines[2] == ("limits: stroke -0.75 .. 0.75 m, Hooke angle <= 45 deg, ball angle <= 90 deg, "
                         "platform tilt none, force_max 1000 N")
-    for prefix in ("reachable:", "volume:", "height range:", "largest singularity measure:",
+    for prefix in ("reachable:", "volume:", "height range:", "largest singularity measure of J:",
                    "payload capacity at G"):
         assert any(line.startswith(prefix) for line in lines), prefix
     assert " m rad^2 " in next(line for line in lines if line.startswith("volume:"))

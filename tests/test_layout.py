@@ -11,7 +11,8 @@ import pytest
 import paradyn
 
 PACKAGE = pathlib.Path(paradyn.__file__).parent
-MODEL = ("actuator", "arrays", "errors", "limits", "mechanism", "motion", "robot", "schema", "sizing", "workspace")
+MODEL = ("actuator", "arrays", "assembly", "errors", "forward", "limits", "mechanism", "motion", "robot", "schema",
+         "sizing", "workspace")
 """Modules of the model layer: the robot, its motions and limits, below paradyn.io, .viz and .cli."""
 UPPER_LAYERS = ("paradyn.io", "paradyn.viz", "paradyn.export", "paradyn.cli")
 PACKAGE_PRIVATE = ("_core", "_core_baseline")

@@ -355,7 +355,14 @@ def test_map_summaries(paper_map):
     low, high = w.slice_range
     assert 0.0 < low < robot.home_height < high < 2.05
     assert w.slice_area.shape == (42,) and w.slice_area.max() > 1.0
-    assert 5.0 < w.worst_condition < 1e4
+    assert 5.0 < w.largest_jacobian_cond < 1e4
+    # J's measure alone: at the bottom, the legs almost flat, theirs is the larger.
+    alpha = np.radians(np.linspace(-90, 90, 37))
+    low = paradyn.workspace_map(robot, np.linspace(0.05, 0.06, 3), alpha, alpha, **DESIGN_LIMITS)
+    q = np.stack([axis.ravel() for axis in np.meshgrid(*low.axes, indexing="ij")], axis=-1)[low.reachable.ravel()]
+    res = robot.evaluate(q, np.zeros_like(q), np.zeros_like(q))
+    assert low.largest_jacobian_cond == pytest.approx(res["jacobian_cond"].max(), rel=1e-12)
+    assert low.largest_jacobian_cond < 2.0 < 10.0 < res["leg_cond"].max()
     assert w.payload_capacity >= 0.0
 
 

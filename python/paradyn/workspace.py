@@ -173,8 +173,10 @@ class WorkspaceMap:
         return (float(axis[rows[0]]), float(axis[rows[-1]])) if rows.size else (math.nan, math.nan)
 
     @property
-    def worst_condition(self) -> float:
-        """Largest singularity measure of ``J`` over the reachable poses."""
+    def largest_jacobian_cond(self) -> float:
+        """Largest :attr:`jacobian_cond` over the reachable poses: the
+        singularity measure of ``J`` alone, not the legs' (:attr:`leg_cond`),
+        whose larger is the singularity measure (docs/method.md)."""
         return float(self.jacobian_cond[self.reachable].max()) if self.reachable.any() else math.nan
 
     @property
@@ -343,9 +345,9 @@ def workspace_map(robot, *axes, stroke_min=None, stroke_max=None, hooke_angle_ma
         jacobian_singular = _neighbour_marks(
             det, lambda a, b: ((a * b < 0) & (np.abs(a) <= np.abs(b)), (a * b < 0) & (np.abs(b) < np.abs(a))),
             mapped)
-    singular_condition = robot.model.singularity_condition
-    jacobian_singular |= arrays["singular"] & (arrays["jacobian_cond"] > singular_condition)
-    hooke_singular = arrays["singular"] & (arrays["leg_cond"] > singular_condition).any(axis=-1)  # NaN: False
+    threshold = robot.model.singularity_condition
+    jacobian_singular |= arrays["singular"] & (arrays["jacobian_cond"] > threshold)
+    hooke_singular = arrays["singular"] & (arrays["leg_cond"] > threshold).any(axis=-1)  # NaN: False
     hooke_singular |= arrays["status"] == _core.STATUS_SINGULAR_HOOKE_JOINT  # exactly on it: no measures
     cut = names.index(slice_along) if slice_along else slice_axis(robot, mapped) if mapped else 0
     return WorkspaceMap(

@@ -51,14 +51,14 @@ Files written into DIR (default {DEFAULT_OUT}; created if needed; SI units):
                     stroke_X, hooke_angle_X, ball_angle_X (each leg X),
                     platform_tilt, leg_cond_X, jacobian_det, jacobian_cond,
                     payload (N, downward force at G; with limits.force_max)
-  workspace.png     slices at --slices: the singularity measure
+  workspace.png     slices at --slices: the singularity measure of J
   determinant.png   the same slices: det J
   payload.png       the same slices: static payload capacity (kg)
   height_range.png  reachable area against the slice coordinate, and its
                     span (NAME_range.png when it is not the height of G)
 and a summary is printed: volume (in the mapped coordinates' units: m rad^2
 for the paper's robot, m^3 for positions, rad^3 for orientations), range
-of the slice coordinate, largest singularity measure, payload capacity
+of the slice coordinate, largest singularity measure of J, payload capacity
 (with limits.force_max).
 """
 
@@ -94,7 +94,7 @@ def add_command(commands):
     ws.set_defaults(command=run_workspace)
 
 
-def _in_unit(joint, value):
+def _to_si(joint, value):
     """A command-line value (m, deg) of a coordinate of this joint type in SI (m, rad)."""
     return math.radians(value) if joint == "revolute" else value
 
@@ -160,7 +160,7 @@ def _fixed_coordinates(robot, args):
     else:
         chosen, kinds = {}, revolute if len(names) > 3 else []
     fixed = {j: float(robot.home[j]) for j in kinds}
-    fixed.update({j: _in_unit(robot.joint_types[j], value) for j, value in chosen.items()})
+    fixed.update({j: _to_si(robot.joint_types[j], value) for j, value in chosen.items()})
     mapped = [j for j in range(len(names)) if j not in fixed]
     if len(mapped) != 3:
         option = ("--orientation" if args.orientation is not None else "--position" if args.position is not None
@@ -187,7 +187,7 @@ def _ranges(robot, args, fixed):
         if not low < high:
             raise ParadynError(f"--z-range: ZMIN must be below ZMAX, got {low:g} {high:g}")
         ranges[names.index("z")] = (low, high)
-    return {j: tuple(_in_unit(robot.joint_types[j], v) for v in interval) for j, interval in ranges.items()}
+    return {j: tuple(_to_si(robot.joint_types[j], v) for v in interval) for j, interval in ranges.items()}
 
 
 def run_workspace(args) -> int:
@@ -204,9 +204,9 @@ def run_workspace(args) -> int:
                      half_angle=math.radians(args.alpha_max), **given)
     grid = workspace_map(robot, *axes, **given)
     elapsed = time.perf_counter() - started
-    level = line_at_home(robot, grid, **given)
+    home_line = line_at_home(robot, grid, **given)
     cut = grid.slice_axis
-    values = [_in_unit(robot.joint_types[cut], v) for v in args.slices] if args.slices else default_slices(grid)
+    values = [_to_si(robot.joint_types[cut], v) for v in args.slices] if args.slices else default_slices(grid)
     slices = slice_maps(robot, grid, values, args.slice_points, **given)
     home = workspace_map(robot, *robot.home, **given)
 
@@ -216,7 +216,7 @@ def run_workspace(args) -> int:
         out.mkdir(parents=True, exist_ok=True)
         csv_path = out / "workspace.csv"
         write_workspace_csv(csv_path, grid)
-        files = [csv_path, *save_workspace_plots(grid, slices, level, out, gravity=robot.model.gravity,
+        files = [csv_path, *save_workspace_plots(grid, slices, home_line, out, gravity=robot.model.gravity,
                                                  title=what)]
     except OSError as error:
         raise ParadynError(f"cannot write {error.filename or out}: {error.strerror or error}") from None
@@ -229,7 +229,7 @@ def run_workspace(args) -> int:
         print(f"{kind} at " + ", ".join(f"{robot.coordinates[j]} {_shown(robot.joint_types[j], v):g} {_unit(robot.joint_types[j])}"
                                         for j, v in sorted(fixed.items())))
     print(f"grid: {_grid_text(robot, grid)}: {grid.reachable.size} poses in {elapsed:.2f} s")
-    print(summary(grid, level, home, robot.model.gravity))
+    print(summary(grid, home_line, home, robot.model.gravity))
     print(f"wrote {', '.join(str(path) for path in files)}")
     return 0
 
@@ -249,14 +249,14 @@ def _grid_text(robot, grid):
     return text + f"{names[a]} {extent(a)}, {names[b]} {extent(b)} ({len(grid.axes[a])} values each)"
 
 
-def summary(grid, level, home, gravity):
+def summary(grid, home_line, home, gravity):
     """The lines ``paradyn workspace`` prints about a map.
 
     Parameters
     ----------
     grid : WorkspaceMap
         The 3-D map (with statics).
-    level : WorkspaceMap
+    home_line : WorkspaceMap
         A line along the slice coordinate, the plane coordinates at home.
     home : WorkspaceMap
         The home pose alone.
@@ -295,12 +295,12 @@ def summary(grid, level, home, gravity):
 
     unit = _unit(joint)
     low, high = grid.slice_range
-    level_low, level_high = level.slice_range
+    home_low, home_high = home_line.slice_range
     lines.append(f"volume: {grid.volume:.4g} {grid.volume_unit} (trapezoidal rule on the grid)")
-    lines.append(f"{grid.slice_name} range: {shown(low)} .. {shown(high)} {unit} over all {_plane_text(grid, level)}: "
-                 + ("none" if math.isnan(level_low) else f"{shown(level_low)} .. {shown(level_high)} {unit}"))
+    lines.append(f"{grid.slice_name} range: {shown(low)} .. {shown(high)} {unit} over all {_plane_text(grid, home_line)}: "
+                 + ("none" if math.isnan(home_low) else f"{shown(home_low)} .. {shown(home_high)} {unit}"))
     singular = int((grid.jacobian_singular & reachable).sum())
-    lines.append(f"largest singularity measure: {grid.worst_condition:.4g}"
+    lines.append(f"largest singularity measure of J: {grid.largest_jacobian_cond:.4g}"
                  + (f" ({singular} reachable poses next to det J = 0: the singular locus crosses the workspace)"
                     if singular else ""))
     unit, scale = ("kg", 1.0 / gravity) if gravity > 0 else ("N", 1.0)
@@ -318,10 +318,10 @@ def summary(grid, level, home, gravity):
     return "\n".join(lines)
 
 
-def _plane_text(grid, level):
+def _plane_text(grid, home_line):
     """What a slice spans, and the line with its coordinates at home:
     "orientations; level platform" (the paper's robot), else "a, b; a, b at home"."""
-    if over_orientations(grid, level):
+    if over_orientations(grid, home_line):
         return "orientations; level platform"
     names = ", ".join(grid.coordinates[a] for a in grid.plane)
     return f"{names}; {names} at home"

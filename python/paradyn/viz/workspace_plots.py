@@ -10,7 +10,7 @@ Each figure has one colour scale. Revolute coordinates are drawn in degrees,
 prismatic ones in m. Matplotlib is imported only when a figure is made::
 
     from paradyn.viz import workspace_plots
-    workspace_plots.save_workspace_plots(grid, slices, level, "out")
+    workspace_plots.save_workspace_plots(grid, slices, home_line, "out")
 """
 
 from __future__ import annotations
@@ -46,13 +46,13 @@ def _symbol(name):
     return f"${_tex(name)}$" if _GREEK.fullmatch(name) else name
 
 
-def over_orientations(grid, level) -> bool:
+def over_orientations(grid, home_line) -> bool:
     """Whether the plane of `grid`'s slices is the platform's orientation: two
     revolute coordinates across a prismatic slice coordinate, the platform
-    level all along `level` (the line with them at home), as for the paper's
-    robot. Says how a map is described: "orientations" and "level platform"
-    rather than the coordinates' names."""
-    tilt = level.platform_tilt[level.status == 0]
+    level all along `home_line` (the line with them at home), as for the
+    paper's robot. Says how a map is described: "orientations" and "level
+    platform" rather than the coordinates' names."""
+    tilt = home_line.platform_tilt[home_line.status == 0]
     return (grid.joint_types[grid.slice_axis] == "prismatic"
             and all(grid.joint_types[a] == "revolute" for a in grid.plane) and tilt.size > 0
             and float(tilt.max()) < 1e-12)
@@ -155,7 +155,7 @@ def _finite_range(slices, values):
     return (float(chosen.min()), float(chosen.max())) if chosen.size else (0.0, 1.0)
 
 
-def condition_figure(slices, title=None):
+def jacobian_cond_figure(slices, title=None):
     """The singularity measure of ``J`` over the workspace in each slice (log scale)."""
     from matplotlib.colors import LogNorm
 
@@ -202,7 +202,7 @@ def payload_figure(slices, gravity, title=None):
                           title or f"Workspace slices: largest vertical payload at G with {bound}")
 
 
-def slice_range_figure(grid, level, title=None):
+def slice_range_figure(grid, home_line, title=None):
     """Left: the reachable area of each slice against the slice coordinate,
     with its reachable range with the plane coordinates at home; right: the
     reachable span of the slice coordinate at each point of the plane.
@@ -211,20 +211,20 @@ def slice_range_figure(grid, level, title=None):
     ----------
     grid : WorkspaceMap
         The map over the slice coordinate and its plane.
-    level : WorkspaceMap
+    home_line : WorkspaceMap
         A line along the slice coordinate, the plane coordinates at home.
     """
     s, (a, b) = grid.slice_axis, grid.plane
     name, unit, quantity = grid.coordinates[s], _unit(grid, s), grid.slice_name
     tex = _tex(name)
     pair = rf"$({_tex(grid.coordinates[a])}, {_tex(grid.coordinates[b])})$"
-    oriented = over_orientations(grid, level)
+    oriented = over_orientations(grid, home_line)
     each = "orientation" if oriented else f"point of {pair}"
     figure = new_figure(11.0, 4.6)
     area_ax, span_ax = figure.subplots(1, 2, width_ratios=[1.0, 1.15])
     area_ax.plot(_shown(grid, s), grid.slice_area, color="#0072B2", linewidth=1.8,
                  label="any orientation" if oriented else f"any {pair}")
-    low, high = level.slice_range
+    low, high = home_line.slice_range
     if not math.isnan(low):
         low, high = (math.degrees(low), math.degrees(high)) if unit == "deg" else (low, high)
         at_home = "level platform" if oriented else f"{pair} at home"
@@ -258,10 +258,10 @@ def slice_range_figure(grid, level, title=None):
     return figure, title or f"Reachable {quantity} range"
 
 
-def save_workspace_plots(grid, slices, level, out_dir, *, gravity=9.81, title=None):
+def save_workspace_plots(grid, slices, home_line, out_dir, *, gravity=9.81, title=None):
     """Write the workspace figures as PNG files, each whole or not at all.
 
-    ``workspace.png`` (slices coloured by the singularity measure),
+    ``workspace.png`` (slices coloured by the singularity measure of ``J``),
     ``determinant.png``, ``payload.png`` (when the slices have statics) and
     ``<slice>_range.png`` (``height_range.png`` when the slice coordinate is
     a height, as for the paper's robot).
@@ -272,7 +272,7 @@ def save_workspace_plots(grid, slices, level, out_dir, *, gravity=9.81, title=No
         The 3-D map (for the range of the slice coordinate).
     slices : list of WorkspaceMap
         One value of the slice coordinate each, in the order to draw them.
-    level : WorkspaceMap
+    home_line : WorkspaceMap
         A line along the slice coordinate with the plane coordinates at home.
     out_dir : str or os.PathLike
         An existing folder.
@@ -295,10 +295,10 @@ def save_workspace_plots(grid, slices, level, out_dir, *, gravity=9.81, title=No
     if len(grid.plane) != 2:
         raise ValueError(f"the workspace figures draw maps of three coordinates; this one maps "
                          f"{len(grid.mapped)} ({', '.join(grid.coordinates[a] for a in grid.mapped)})")
-    figures = {"workspace.png": condition_figure(slices), "determinant.png": determinant_figure(slices)}
+    figures = {"workspace.png": jacobian_cond_figure(slices), "determinant.png": determinant_figure(slices)}
     if not np.isnan(slices[0].payload).all():
         figures["payload.png"] = payload_figure(slices, gravity)
-    figures[f"{grid.slice_name}_range.png"] = slice_range_figure(grid, level)
+    figures[f"{grid.slice_name}_range.png"] = slice_range_figure(grid, home_line)
     pngs = {name: png_bytes(figure, f"{heading}: {title}" if title else heading)
             for name, (figure, heading) in figures.items()}
     return write_pngs(pngs, out_dir)
