@@ -18,8 +18,8 @@ A singular pose (the singularity measure of the Jacobian or of a leg's
 Hooke-joint system above ``singularity_condition``, docs/method.md) is
 refused by the model itself, whatever ``on_limit`` says.
 
-The forward kinematics, assembly-mode and workspace functions take the same
-bounds as keyword arguments (:data:`LIMIT_KEYS`, :func:`resolve_limits`).
+The assembly-mode and workspace functions take the same bounds as keyword
+arguments (:data:`LIMIT_KEYS`, :func:`resolve_limits`).
 """
 
 from __future__ import annotations
