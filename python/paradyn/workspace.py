@@ -439,7 +439,7 @@ def _paper_top_height(robot, stroke_max):
     `stroke_max` (None: a single-stage cylinder's stroke, at most its closed
     length): |G - A1| <= l4 + L."""
     paper = robot.model.paper
-    closed = float(robot.model.closed_length[0])
+    closed = float(robot.model.leg(0).parameters.closed_length)
     longest = closed + (closed if stroke_max is None else stroke_max)
     return math.sqrt(max((paper.platform_radius + longest) ** 2 - paper.base_radius ** 2, 0.0))
 
