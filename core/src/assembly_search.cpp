@@ -5,6 +5,7 @@
 #include "inverse.hpp"
 #include "leg_conditions.hpp"
 #include "mode_order.hpp"
+#include "newton.hpp"
 #include "paradyn/algorithms.hpp"
 #include "paradyn/forward_kinematics.hpp"
 
@@ -12,7 +13,6 @@ namespace paradyn {
 namespace {
 
 constexpr std::array<int, kMaxCoordinates> kBases = {2, 3, 5, 7, 11, 13};
-constexpr int kHalvings = 10;
 
 // The radical inverse of `index` in `base`: its digits mirrored about the
 // point, in [0, 1).
@@ -36,33 +36,38 @@ double pose_distance(const Model& model, const Pose& a, const Pose& b) {
 // Newton's method on the leg conditions f(q) = 0 from q, each step halved
 // while it does not reduce |f|: unlike the strokes (a PUS slider's root is
 // real only where its rod reaches the slider's line), f is defined
-// everywhere, so that Newton can start anywhere. Leaves q at the last iterate.
+// everywhere, so that Newton can start anywhere. It runs until no step
+// reduces |f| (at a minimum of |f|: a solution to rounding, or none) or
+// for max_iterations steps. Leaves q at the last iterate.
 template <int K>
-void newton_on_leg_conditions(const legs::Problem<K>& p, int max_iterations, std::array<double, K>& q) {
+void newton_on_leg_conditions(const legs::Problem<K>& p, int max_iterations, Eigen::Matrix<double, K, 1>& q) {
   using Matrix = Eigen::Matrix<double, K, K>;
   using Vector = Eigen::Matrix<double, K, 1>;
-  std::array<double, K> f, trial_f;
-  std::array<std::array<double, K>, K> jacobian;
-  legs::leg_conditions<K, double>(p, q, f, &jacobian);
-  const auto norm = [](const std::array<double, K>& v) { return Eigen::Map<const Vector>(v.data()).squaredNorm(); };
-  for (int iteration = 0; iteration < max_iterations; ++iteration) {
+  using Jacobian = std::array<std::array<double, K>, K>;
+  const auto conditions = [&p](const Vector& x, Vector& f, Jacobian* jacobian) {
+    std::array<double, K> at, value;
+    Eigen::Map<Vector>(at.data()) = x;
+    legs::leg_conditions<K, double>(p, at, value, jacobian);
+    f = Eigen::Map<const Vector>(value.data());
+  };
+  const auto residual = [&](const Vector& x, Vector& f) {
+    conditions(x, f, nullptr);
+    return true;
+  };
+  const auto step = [&](const Vector& x, const Vector& f, Vector& dq) {
+    Vector again;  // f(x) once more, with its Jacobian
+    Jacobian jacobian;
+    conditions(x, again, &jacobian);
     Matrix j;
     for (int r = 0; r < K; ++r)
       for (int c = 0; c < K; ++c) j(r, c) = jacobian[r][c];
-    const Vector step = detail::inverse<K>(j) * Eigen::Map<const Vector>(f.data());
-    if (!step.allFinite()) return;
-    bool reduced = false;
-    double fraction = 1.0;
-    std::array<double, K> trial;
-    for (int halving = 0; halving <= kHalvings && !reduced; ++halving, fraction *= 0.5) {
-      for (int k = 0; k < K; ++k) trial[k] = q[k] - fraction * step(k);
-      legs::leg_conditions<K, double>(p, trial, trial_f, nullptr);
-      reduced = norm(trial_f) < norm(f);
-    }
-    if (!reduced) return;  // at a minimum of |f|: a solution to rounding, or none
-    q = trial;
-    legs::leg_conditions<K, double>(p, q, f, &jacobian);
-  }
+    dq = detail::inverse<K>(j) * f;
+    return dq.allFinite();
+  };
+  const auto never = [](const Vector&) { return false; };
+  Vector f;
+  residual(q, f);
+  detail::newton(residual, step, never, max_iterations, q, f);
 }
 
 template <int K>
@@ -74,18 +79,17 @@ Status search(const Model& model, Data& data, const VecX& strokes, FoundModes& o
   NewtonOptions polish;
   std::array<Pose, FoundModes::kCapacity> poses;
   for (long s = 1; s <= options.starts; ++s) {
-    std::array<double, K> q;
+    Eigen::Matrix<double, K, 1> q;
     for (int j = 0; j < K; ++j) {
       const double u = radical_inverse(s, kBases[j]);
-      q[j] = model.joint(j).type == JointType::revolute ? pi * (2.0 * u - 1.0)
+      q(j) = model.joint(j).type == JointType::revolute ? pi * (2.0 * u - 1.0)
                                                          : model.joint(j).home + reach * (2.0 * u - 1.0);
     }
     ++out.starts;
     newton_on_leg_conditions<K>(p, options.max_iterations, q);
     // Newton on the strokes from there: on the model's branch of every leg
     // it converges at once; a PUS slider's other root is no mode.
-    const NewtonReport report = forward_kinematics(model, data, Eigen::Map<const Eigen::Matrix<double, K, 1>>(strokes.data()),
-                                                   Eigen::Map<const Eigen::Matrix<double, K, 1>>(q.data()), polish);
+    const NewtonReport report = forward_kinematics(model, data, strokes, q, polish);
     if (!report.converged) continue;
     ++out.converged;
     const Pose pose{data.platform_rotation, data.platform_position};

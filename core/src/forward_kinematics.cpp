@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "newton.hpp"
 #include "paradyn/algorithms.hpp"
 
 namespace paradyn {
 namespace {
-
-constexpr int kMaxHalvings = 10;
 
 double measure(const Data& data) { return std::max(data.jacobian_condition, data.leg_condition.maxCoeff()); }
 
@@ -37,6 +36,9 @@ VecX wrap_coordinates(const Model& model, VectorRef q) {
   return wrapped;
 }
 
+// In Data's dynamic sizes, not a compile-time K: a fixed-size product
+// J^-1 error sums in another order, which changes the last bits where the
+// compiler fuses multiplies and adds.
 NewtonReport forward_kinematics(const Model& model, Data& data, VectorRef strokes, VectorRef q0,
                                 const NewtonOptions& options) {
   NewtonReport report;
@@ -44,53 +46,42 @@ NewtonReport forward_kinematics(const Model& model, Data& data, VectorRef stroke
     report.status = Status::invalid_stroke;
     return report;
   }
-  report.status = positions(model, data, wrap_coordinates(model, q0));
-  if (report.status != Status::ok) return report;
-  const int k = model.coordinates();
-  const VecX rest = VecX::Zero(k);
-  VecX error = data.stroke - strokes;
-  while (true) {
-    report.residual = error.cwiseAbs().maxCoeff();
-    const Status status = velocities(model, data, rest);
-    report.measure = measure(data);
-    if (!(report.residual > options.tolerance)) {
-      report.converged = true;
-      report.status = status;  // ok, or converged at a singular pose
-      return report;
-    }
-    if (status != Status::ok) {  // J singular before converging: no step to take
-      report.status = status;
-      return report;
-    }
-    if (report.iterations == options.max_iterations) {
-      report.status = Status::no_convergence;
-      return report;
-    }
-    // Newton step J dq = -error, halved while it does not reduce |error|: far
-    // from a solution the full step can overshoot into another basin.
-    const VecX q = data.q;
-    const VecX step = data.jacobian_inverse * error;
-    double fraction = 1.0;
-    bool reduced = false;
-    for (int halving = 0; halving <= kMaxHalvings && !reduced; ++halving, fraction *= 0.5) {
-      const VecX trial = q - fraction * step;  // a plain vector: an expression would be copied to the heap
-      if (positions(model, data, wrap_coordinates(model, trial)) != Status::ok) {
-        ++report.rejected_trials;
-        continue;
-      }
-      const VecX trial_error = data.stroke - strokes;
-      reduced = trial_error.squaredNorm() < error.squaredNorm();
-      if (reduced) error = trial_error;
-    }
-    ++report.iterations;
-    if (!reduced) {
-      positions(model, data, q);  // leave Data at the best iterate
-      velocities(model, data, rest);
-      report.measure = measure(data);
-      report.status = Status::no_convergence;
-      return report;
-    }
+  const VecX rest = VecX::Zero(model.coordinates());
+  // The strokes' error at q, its angles wrapped; false where the legs cannot take q.
+  const auto error_at = [&](VecX& q, VecX& error) {
+    q = wrap_coordinates(model, q);
+    report.status = positions(model, data, q);
+    if (report.status != Status::ok) return false;
+    error = data.stroke - strokes;
+    return true;
+  };
+  // The step J^-1 error, J from velocities() (eq. 14), which leaves Data
+  // with the velocities at every iterate; none where J is singular.
+  const auto step = [&](const VecX&, const VecX& error, VecX& dq) {
+    report.status = velocities(model, data, rest);
+    if (report.status != Status::ok) return false;
+    dq = data.jacobian_inverse * error;
+    return true;
+  };
+  const auto converged = [&](const VecX& error) { return !(error.cwiseAbs().maxCoeff() > options.tolerance); };
+  VecX q = q0, error;
+  if (!error_at(q, error)) return report;
+  const detail::NewtonOutcome outcome = detail::newton(error_at, step, converged, options.max_iterations, q, error);
+  report.iterations = outcome.iterations;
+  report.rejected_trials = outcome.rejected_trials;
+  report.residual = error.cwiseAbs().maxCoeff();
+  // Converged: ok, or converged at a singular pose; no step: J singular
+  // before converging. The status is velocities()'.
+  report.converged = outcome.end == detail::NewtonEnd::converged;
+  if (outcome.end == detail::NewtonEnd::no_descent) {
+    positions(model, data, q);  // leave Data at the best iterate
+    velocities(model, data, rest);
   }
+  if (outcome.end == detail::NewtonEnd::iteration_limit || outcome.end == detail::NewtonEnd::no_descent) {
+    report.status = Status::no_convergence;
+  }
+  report.measure = measure(data);
+  return report;
 }
 
 }  // namespace paradyn
