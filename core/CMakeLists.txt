@@ -148,6 +148,7 @@ if(PARADYN_BUILD_TESTS)
     tests/test_newton_euler.cpp
     tests/test_diagnostics.cpp
     tests/test_fast_atan2.cpp
+    tests/test_newton.cpp
     tests/test_forward_kinematics.cpp
     tests/test_assembly_modes.cpp
     tests/test_assembly_search.cpp
