@@ -1,5 +1,13 @@
-"""Arrays checked on the way in: real numbers as float64, finite where they
-must be, with one-line errors that name the array and the index."""
+"""Arrays and numbers checked on the way in: real numbers as float64, finite
+where they must be, with one-line errors that name the array and the index,
+or the key.
+
+The lowest layer of the package: the model, the I/O readers and the command
+line all check a number with :func:`real_number`, so that one rule (and one
+wording) holds everywhere.
+"""
+
+import math
 
 import numpy as np
 
@@ -59,6 +67,78 @@ def check_finite(name, array, error=MotionError):
     if bad.size:
         index = tuple(bad[0])[: array.ndim]
         raise error(f"{name}{''.join(f'[{i}]' for i in index)}: not finite ({float(array[index])!r})")
+
+
+POSITIVE, NON_NEGATIVE = "positive", "non-negative"
+"""The signs :func:`real_number` may require: above 0, at least 0."""
+
+
+def number_problem(value, sign=None):
+    """What keeps `value` from being a real number (an int, a float or a
+    numpy scalar; not a boolean, which would mean 0 or 1), finite and of
+    `sign`, or None.
+
+    Parameters
+    ----------
+    value : object
+    sign : {None, POSITIVE, NON_NEGATIVE}
+        Whether the number must be above 0 or at least 0.
+
+    Returns
+    -------
+    str or None
+        ``"expected a number"``, ``"expected a finite number"``, ``"expected
+        a positive number"`` or ``"expected a number >= 0"``.
+    """
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        return "expected a number"
+    try:
+        number = float(value)
+    except OverflowError:  # an integer beyond the doubles
+        return "expected a finite number"
+    if not math.isfinite(number):
+        return "expected a finite number"
+    if sign == POSITIVE and not number > 0:
+        return "expected a positive number"
+    if sign == NON_NEGATIVE and number < 0:
+        return "expected a number >= 0"
+    return None
+
+
+def real_number(key, value, error, *, sign=None, describe=None) -> float:
+    """`value` as a float, checked by :func:`number_problem`.
+
+    Parameters
+    ----------
+    key : str
+        What the message starts with: the config key or argument.
+    value : object
+    error : type of Exception
+        What to raise.
+    sign : {None, POSITIVE, NON_NEGATIVE}
+    describe : callable, optional
+        `value` as the message shows it; default a number by its repr,
+        anything else by its type (``got str``).
+
+    Raises
+    ------
+    error
+        ``<key>: expected a finite number, got inf`` (one line).
+    """
+    problem = number_problem(value, sign)
+    if problem:
+        raise error(f"{key}: {problem}, got {(describe or _shown)(value)}")
+    return float(value)
+
+
+def _shown(value):
+    if isinstance(value, (np.integer, np.floating)):
+        value = value.item()
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return type(value).__name__
+    if isinstance(value, int) and abs(value) >= 2**1024:  # beyond the doubles, and maybe too long to print
+        return "an integer beyond the doubles"
+    return repr(value)
 
 
 def thread_count(threads) -> int:

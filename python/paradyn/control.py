@@ -21,25 +21,13 @@ payload), not the plant's.
 from __future__ import annotations
 
 import dataclasses
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from .arrays import NON_NEGATIVE, POSITIVE, real_number
 from .motion import Motion
 from .schema import PAPER_ROBOT
-
-
-def _positive(name, value):
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
-        raise ValueError(f"{name}: expected a positive number, got {value!r}")
-    return float(value)
-
-
-def _non_negative(name, value):
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
-        raise ValueError(f"{name}: expected a number >= 0, got {value!r}")
-    return float(value)
 
 
 @dataclass(frozen=True)
@@ -50,8 +38,8 @@ class _Controller:
     model: object = None
 
     def __post_init__(self):
-        _positive("bandwidth", self.bandwidth)
-        _positive("damping", self.damping)
+        real_number("bandwidth", self.bandwidth, ValueError, sign=POSITIVE)
+        real_number("damping", self.damping, ValueError, sign=POSITIVE)
 
 
 class ComputedTorque(_Controller):
@@ -109,7 +97,7 @@ class Sensor:
 
     def __post_init__(self):
         for name in ("position_noise", "angle_noise", "velocity_noise", "angular_velocity_noise", "delay"):
-            _non_negative(name, getattr(self, name))
+            real_number(name, getattr(self, name), ValueError, sign=NON_NEGATIVE)
         if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
             raise ValueError(f"seed: expected an integer >= 0, got {self.seed!r}")
 
@@ -133,7 +121,7 @@ def with_payload(config, factor):
     -------
     paradyn.Config
     """
-    factor = _positive("payload factor", factor)
+    factor = real_number("payload factor", factor, ValueError, sign=POSITIVE)
     if config.mechanism is not None:
         platform = config.mechanism.platform
         inertia = None if platform.inertia is None else tuple(

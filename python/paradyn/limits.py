@@ -21,12 +21,12 @@ refused by the model itself, whatever ``on_limit`` says.
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
 from . import _core
+from .arrays import real_number
 from .errors import LimitError
 
 BOUNDS = ("stroke_min", "stroke_max", "force_max", "hooke_angle_max", "ball_angle_max", "platform_tilt_max")
@@ -84,10 +84,10 @@ class Limits:
     def __post_init__(self):
         if self.on_limit not in ("error", "warn"):
             raise ValueError(f'limits.on_limit: expected "error" or "warn", got {self.on_limit!r}')
-        for f in fields(self):
-            value = getattr(self, f.name)
-            if f.name != "on_limit" and value is not None and not (isinstance(value, float) and math.isfinite(value)):
-                raise ValueError(f"limits.{f.name}: expected a finite number, got {value!r}")
+        for name in (*BOUNDS, "singularity_condition"):
+            value = getattr(self, name)
+            if value is not None or name == "singularity_condition":
+                object.__setattr__(self, name, real_number(f"limits.{name}", value, ValueError))
         if not self.singularity_condition > 1:
             raise ValueError(f"limits.singularity_condition must exceed 1 (got {self.singularity_condition!r})")
         self.core().validate()

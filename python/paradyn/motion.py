@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .arrays import check_finite, real_array
+from .arrays import POSITIVE, check_finite, number_problem, real_array, real_number
 from .errors import MotionError
 from .schema import COORDINATES, MAX_COORDINATES, PAPER_AMPLITUDES, PERIOD, name_problem
 
@@ -222,16 +222,12 @@ def cosine_motion(t, *, home_height=None, home=None, names=COORDINATES, period=P
     for keyword in amplitudes:  # left over: no such coordinate
         raise MotionError(f"{keyword}: no coordinate {keyword.removesuffix('_amplitude')!r} "
                           f"(the coordinates are {', '.join(names)})")
-    if not period > 0 or not math.isfinite(period):
+    if number_problem(period, POSITIVE):
         raise MotionError(f"period: must be positive and finite, got {period!r}")
     if home_height is not None:
-        if not math.isfinite(home_height):
-            raise MotionError(f"home_height: must be finite, got {home_height!r}")
-        home = np.array([home_height, 0.0, 0.0])
+        home = np.array([real_number("home_height", home_height, MotionError), 0.0, 0.0])
     check_finite("home", home)
-    for keyword, value in given.items():
-        if not math.isfinite(value):
-            raise MotionError(f"{keyword}: must be finite, got {value!r}")
+    given = {keyword: real_number(keyword, value, MotionError) for keyword, value in given.items()}
     t = _checked_times(t)
     omega = np.float64(2 * math.pi / period)  # numpy: omega**2 overflows to inf, not OverflowError
     if not math.isfinite(omega):

@@ -10,14 +10,13 @@
 
 from __future__ import annotations
 
-import math
 import os
 from collections.abc import Mapping
 
 import numpy as np
 
 from . import _core
-from .arrays import check_finite, real_array, thread_count
+from .arrays import check_finite, real_array, real_number, thread_count
 from .errors import ConfigError, MotionError, PoseError, SingularityError
 from .mechanism import Mechanism
 from .motion import Motion
@@ -125,7 +124,7 @@ class Robot:
             key = _PARAMETERS[name]
             setattr(core, name, None if value is None else _parameter_value(key, value))
         if singularity_condition is not None:
-            core.singularity_condition = _number("limits.singularity_condition", singularity_condition)
+            core.singularity_condition = real_number("limits.singularity_condition", singularity_condition, ConfigError)
         self._build(core)
 
     def _build(self, description):
@@ -159,7 +158,7 @@ class Robot:
         robot = cls.__new__(cls)
         core = _core_mechanism(mechanism)
         if singularity_condition is not None:
-            core.singularity_condition = _number("limits.singularity_condition", singularity_condition)
+            core.singularity_condition = real_number("limits.singularity_condition", singularity_condition, ConfigError)
         robot._build(core)
         return robot
 
@@ -442,18 +441,6 @@ class Robot:
 
 
 
-def _number(path, value):
-    """`value` as a finite float, or ConfigError naming `path`."""
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise ConfigError(f"{path}: expected a number, got {type(value).__name__}")
-    try:
-        number = float(value)
-    except OverflowError:  # an integer beyond the doubles
-        number = math.inf
-    check_finite(path, number, ConfigError)
-    return number
-
-
 def _core_mechanism(mechanism: Mechanism):
     """The C++ description of a member (defaults left to the model)."""
     def set_fields(target, source, names):
@@ -495,14 +482,7 @@ def _parameter_value(key, value):
     """`value` of the robot parameter `key` (a schema Key) as a finite float, or
     a finite float64 array of shape (3,) or (3, 3); ConfigError naming the key."""
     if key.kind == "number":
-        if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-            raise ConfigError(f"{key.path}: expected a number, got {type(value).__name__}")
-        try:
-            number = float(value)
-        except OverflowError:  # an integer beyond the doubles
-            number = math.inf
-        check_finite(key.path, number, ConfigError)
-        return number
+        return real_number(key.path, value, ConfigError)
     shape = {"vector": (3,), "matrix": (3, 3)}[key.kind]
     try:
         array = np.asarray(value, dtype=np.float64)

@@ -4,10 +4,10 @@ robot, its motion, the output folder, and one-line errors for files that
 cannot be written."""
 
 import argparse
-import math
 import pathlib
 from dataclasses import dataclass
 
+from ..arrays import NON_NEGATIVE, POSITIVE, number_problem
 from ..errors import ParadynError, PoseError
 from ..io.config import Config, load_config
 from ..robot import Robot
@@ -152,31 +152,26 @@ def written(write):
         raise ParadynError(f"cannot write {error.filename}: {error.strerror or error}") from None
 
 
-def finite_number(text):
-    """argparse type: a finite float."""
+def finite_number(text, sign=None):
+    """argparse type: a finite float (of `sign`, see :func:`paradyn.arrays.number_problem`)."""
     try:
         value = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    problem = number_problem(value, sign)
+    if problem:
+        raise argparse.ArgumentTypeError(f"{problem}, got {text!r}")
     return value
 
 
 def positive_number(text):
     """argparse type: a finite float above 0."""
-    value = finite_number(text)
-    if not value > 0:
-        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}")
-    return value
+    return finite_number(text, POSITIVE)
 
 
 def non_negative_number(text):
     """argparse type: a finite float of at least 0."""
-    value = finite_number(text)
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"expected a number >= 0, got {text!r}")
-    return value
+    return finite_number(text, NON_NEGATIVE)
 
 
 def positive_integer(text):

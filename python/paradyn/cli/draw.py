@@ -1,8 +1,8 @@
 """``paradyn draw``: a 3-D drawing of the robot at one instant, as a PNG file."""
 
-import math
 import pathlib
 
+from ..arrays import number_problem
 from ..errors import ParadynError
 from ..viz.drawing import COLOUR_BY, VIEW, save_drawing
 from .common import FORMATTER, add_config_argument, evaluate, finite_number, make_folder, positive_integer, written
@@ -49,7 +49,7 @@ def draw_command(args) -> int:
     out = pathlib.Path(args.out)
     if out.suffix.lower() != ".png":
         raise ParadynError(f"--out {out}: expected a .png file")
-    if not math.isfinite(args.time):
+    if number_problem(args.time):
         raise ParadynError(f"--time {args.time}: expected a finite time (s)")
     setup, title, (results,) = evaluate(args.config)
     t = results["t"]

@@ -6,8 +6,9 @@ range or an unknown key, each naming its dotted key."""
 import datetime
 import difflib
 import json
-import math
 import re
+
+from ..arrays import real_number
 
 
 class InvalidValue(Exception):
@@ -22,17 +23,9 @@ def checked_table(path, value):
 
 
 def checked_number(dotted, value):
-    """Return `value` as a finite float, or raise InvalidValue naming `dotted`."""
-    # bool is a subclass of int, but `mass = true` is a mistake, not 1 kg.
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise InvalidValue(f"{dotted}: expected a number, got {describe(value)}")
-    try:
-        result = float(value)
-    except OverflowError:
-        result = math.inf
-    if not math.isfinite(result):
-        raise InvalidValue(f"{dotted}: expected a finite number, got {describe(value)}")
-    return result
+    """Return `value` as a finite float, or raise InvalidValue naming `dotted`
+    (`mass = true` is a mistake, not 1 kg)."""
+    return real_number(dotted, value, InvalidValue, describe=describe)
 
 
 def unknown_key(table, key, value, known):
