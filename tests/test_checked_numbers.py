@@ -1,8 +1,10 @@
 """One rule for a number given to paradyn (paradyn.arrays.real_number): a
 real number, finite, of the sign asked, with the same one-line wording
-whichever way it comes in."""
+whichever way it comes in; and the model layer builds on no file reading."""
 
+import ast
 import math
+import pathlib
 
 import numpy as np
 import pytest
@@ -10,6 +12,8 @@ import pytest
 import paradyn
 from paradyn import control
 from paradyn.arrays import NON_NEGATIVE, POSITIVE, number_problem, real_number
+
+PACKAGE = pathlib.Path(paradyn.__file__).parent
 
 
 @pytest.mark.parametrize("value, sign, problem", [
@@ -75,3 +79,17 @@ def test_a_bound_not_set_is_none_inside_and_infinite_only_for_the_core():
     assert core.force_max == 100.0 and core.stroke_min == -math.inf and core.stroke_max == math.inf
     assert not paradyn.Limits().checked
     assert paradyn.load_config(None).limits == paradyn.Limits()
+
+
+MODEL = ("arrays", "errors", "schema", "mechanism", "actuator", "motion", "limits", "robot", "control",
+         "simulation")
+
+
+@pytest.mark.parametrize("module", MODEL)
+def test_the_model_layer_does_not_import_the_io_layer(module):
+    # io builds on the model (paradyn.io.config makes Robots), never the reverse.
+    tree = ast.parse((PACKAGE / f"{module}.py").read_text())
+    imported = [("paradyn." if node.level else "") + (node.module or "") for node in ast.walk(tree)
+                if isinstance(node, ast.ImportFrom)]  # relative to the package (the model is at its top)
+    imported += [alias.name for node in ast.walk(tree) if isinstance(node, ast.Import) for alias in node.names]
+    assert not [name for name in imported if name == "paradyn.io" or name.startswith("paradyn.io.")]

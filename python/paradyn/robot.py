@@ -116,6 +116,12 @@ class Robot:
         For an unknown name or an invalid value, naming its config key.
     """
 
+    config_reader = None
+    """``config_reader(path) -> Config``: how :meth:`from_config` reads a file
+    (None: the paper's example). Reading files is the I/O layer's, which
+    builds on the model, not the reverse: :mod:`paradyn.io.config` installs
+    its :func:`~paradyn.io.config.load_config` here."""
+
     def __init__(self, *, singularity_condition=None, **parameters):
         core = _core.Parameters()
         for name, value in parameters.items():
@@ -179,11 +185,7 @@ class Robot:
             Starting with the file's path: a bad file or a value the model refuses.
         """
         if config is None or isinstance(config, (str, os.PathLike)):
-            # Reading a file is the I/O layer's, which builds on this one:
-            # imported when called, so that the model does not load it.
-            from .io.config import load_config
-
-            config = load_config(config)
+            config = cls.config_reader(config)
         condition = config.limits.singularity_condition
         try:
             if config.mechanism is not None:

@@ -54,6 +54,7 @@ from ..actuator import SIZE_IT, Actuator, LegActuator
 from ..errors import ConfigError
 from ..limits import Limits
 from ..mechanism import ChainJoint, Leg, Mechanism, Platform, Rod, Slider, Tube
+from ..robot import Robot
 from .toml_values import InvalidValue, checked_number, checked_table, describe, unknown_key
 
 _LIMIT_KEYS = schema.keys_in(schema.LIMITS, "limits")
@@ -162,6 +163,9 @@ def load_config(path=None):
     label = os.fspath(path)
     source = pathlib.Path(path).absolute()
     return config_from_document(read_toml(source, label), label=label, source=source)
+
+
+Robot.config_reader = staticmethod(load_config)  # Robot.from_config(path) reads the file here
 
 
 def config_from_document(document, *, label="document", source=None):
