@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 import paradyn
 from paradyn.errors import MotionError, ParadynError
 from paradyn.io.motion_csv import read_motion_csv
-from paradyn.motion import Motion, cosine_motion, motion_from_arrays
+from paradyn.motion import Cosine, Motion, cosine_motion, motion_from_arrays
 
 HOME = 0.65 + 0.1  # l1 + l6 of the paper's example, m
 HEADER = "t,z,alpha1,alpha2"
@@ -445,3 +445,21 @@ def test_a_robot_runs_only_a_motion_of_its_coordinates():
     with pytest.raises(MotionError, match=r"^motion: its coordinates \(z, beta1, beta2\) are not the robot's "
                                           r"\(z, alpha1, alpha2\)$"):
         robot.run(other)
+
+
+def test_a_cosine_checked_once_gives_eq_5_at_any_times():
+    # The runner makes a long motion chunk by chunk from one Cosine.
+    cosine = Cosine(home=[1.0, 0.0], names=("x", "y"), period=2.0, x_amplitude=0.1)
+    t = np.linspace(0.0, 2.0, 21)
+    whole = cosine.at(t)
+    np.testing.assert_allclose(whole.q[:, 0], 1.0 + 0.1 * (1 - np.cos(np.pi * t)), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(whole.qdd[:, 0], 0.1 * np.pi**2 * np.cos(np.pi * t), rtol=0, atol=1e-14)
+    assert np.array_equal(whole.q[:, 1], np.zeros(21))
+    chunks = [cosine.at(t[:7]), cosine.at(t[7:])]
+    assert np.array_equal(np.concatenate([chunk.qd for chunk in chunks]), whole.qd)
+    assert not whole.q.flags.writeable
+    part = whole.samples(5, 9)
+    assert np.array_equal(part.t, t[5:9]) and np.array_equal(part.q, whole.q[5:9]) and part.names == ("x", "y")
+    assert not part.qd.flags.writeable
+    with pytest.raises(MotionError, match="^x_amplitude: expected a finite number, got nan$"):
+        Cosine(home=[1.0, 0.0], names=("x", "y"), x_amplitude=math.nan)

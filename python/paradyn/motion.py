@@ -56,6 +56,11 @@ class Motion:
         for name in ("q", "qd", "qdd"):
             object.__setattr__(self, name, _checked_array(name, getattr(self, name), (t.size, len(names))))
 
+    def samples(self, start, stop) -> "Motion":
+        """The samples ``start:stop`` (read-only views, not checked again)."""
+        return _checked_motion(self.t[start:stop], self.q[start:stop], self.qd[start:stop], self.qdd[start:stop],
+                               self.names)
+
 
 def coordinate_names(value):
     """Check the names of a motion's coordinates.
@@ -203,54 +208,88 @@ def cosine_motion(t, *, home_height=None, home=None, names=COORDINATES, period=P
         Unless exactly one of `home_height` and `home` is given, or for a
         keyword that is no amplitude.
     """
-    if (home_height is None) == (home is None):
-        raise TypeError("cosine_motion() takes either home_height (the paper's robot) or home")
-    for keyword in amplitudes:
-        if not keyword.endswith("_amplitude"):
-            raise TypeError(f"cosine_motion() got an unexpected keyword argument {keyword!r}")
-    names = coordinate_names(names)
-    if home_height is not None:
-        if names != COORDINATES:
-            raise MotionError(f"home_height: only for the paper's coordinates {', '.join(COORDINATES)}; "
-                              "give home for others")
-        amplitudes = {f"{name}_amplitude": value for name, value in PAPER_AMPLITUDES.items()} | amplitudes
-    else:
-        home = real_array("home", home)
-        if home.shape != (len(names),):
-            raise MotionError(f"home: expected shape ({len(names)},), one value per coordinate, got {home.shape}")
-    given = {f"{name}_amplitude": amplitudes.pop(f"{name}_amplitude", 0.0) for name in names}
-    for keyword in amplitudes:  # left over: no such coordinate
-        raise MotionError(f"{keyword}: no coordinate {keyword.removesuffix('_amplitude')!r} "
-                          f"(the coordinates are {', '.join(names)})")
-    if number_problem(period, POSITIVE):
-        raise MotionError(f"period: must be positive and finite, got {period!r}")
-    if home_height is not None:
-        home = np.array([real_number("home_height", home_height, MotionError), 0.0, 0.0])
-    check_finite("home", home)
-    given = {keyword: real_number(keyword, value, MotionError) for keyword, value in given.items()}
-    t = _checked_times(t)
-    omega = np.float64(2 * math.pi / period)  # numpy: omega**2 overflows to inf, not OverflowError
-    if not math.isfinite(omega):
-        raise MotionError(f"period: {period!r} s is too short (2 pi / period overflows)")
-    amplitude = np.array(list(given.values()), dtype=np.float64)
-    moved = home != 0  # adding a zero home would turn a displacement of -0.0 into +0.0
-    # Huge amplitudes or times overflow; report the first such sample below
-    # instead of letting numpy print RuntimeWarnings.
-    with np.errstate(all="ignore"):
-        phase = omega * t[:, np.newaxis]
-        q = amplitude * (1 - np.cos(phase))
-        q[:, moved] += home[moved]
-        qd = amplitude * omega * np.sin(phase)
-        qdd = amplitude * omega**2 * np.cos(phase)
-    finite = np.isfinite(q).all(axis=1) & np.isfinite(qd).all(axis=1) & np.isfinite(qdd).all(axis=1)
-    if not finite.all():
-        i = int(np.argmin(finite))
-        values = ", ".join(f"{keyword} = {value!r}" for keyword, value in given.items())
-        raise MotionError(
-            f"t = {float(t[i]):.6g} s (sample {i}): the motion of eq. (5) is not finite there"
-            f" ({values}, period = {period!r}: too large a value or time?)"
-        )
-    return Motion(t, q, qd, qdd, names)
+    return Cosine(home_height=home_height, home=home, names=names, period=period, **amplitudes).at(t)
+
+
+class Cosine:
+    """Eq. (5) of :func:`cosine_motion`, its parameters checked once, at any
+    sample times (:meth:`at`): a long motion made chunk by chunk.
+
+    Parameters and errors as :func:`cosine_motion`'s.
+    """
+
+    def __init__(self, *, home_height=None, home=None, names=COORDINATES, period=PERIOD, **amplitudes):
+        if (home_height is None) == (home is None):
+            raise TypeError("cosine_motion() takes either home_height (the paper's robot) or home")
+        for keyword in amplitudes:
+            if not keyword.endswith("_amplitude"):
+                raise TypeError(f"cosine_motion() got an unexpected keyword argument {keyword!r}")
+        names = coordinate_names(names)
+        if home_height is not None:
+            if names != COORDINATES:
+                raise MotionError(f"home_height: only for the paper's coordinates {', '.join(COORDINATES)}; "
+                                  "give home for others")
+            amplitudes = {f"{name}_amplitude": value for name, value in PAPER_AMPLITUDES.items()} | amplitudes
+        else:
+            home = real_array("home", home)
+            if home.shape != (len(names),):
+                raise MotionError(f"home: expected shape ({len(names)},), one value per coordinate, got {home.shape}")
+        given = {f"{name}_amplitude": amplitudes.pop(f"{name}_amplitude", 0.0) for name in names}
+        for keyword in amplitudes:  # left over: no such coordinate
+            raise MotionError(f"{keyword}: no coordinate {keyword.removesuffix('_amplitude')!r} "
+                              f"(the coordinates are {', '.join(names)})")
+        if number_problem(period, POSITIVE):
+            raise MotionError(f"period: must be positive and finite, got {period!r}")
+        if home_height is not None:
+            home = np.array([real_number("home_height", home_height, MotionError), 0.0, 0.0])
+        check_finite("home", home)
+        self._given = {keyword: real_number(keyword, value, MotionError) for keyword, value in given.items()}
+        self._omega = np.float64(2 * math.pi / period)  # numpy: omega**2 overflows to inf, not OverflowError
+        if not math.isfinite(self._omega):
+            raise MotionError(f"period: {period!r} s is too short (2 pi / period overflows)")
+        self._names, self._home, self._period = names, home, period
+        self._amplitude = np.array(list(self._given.values()), dtype=np.float64)
+
+    def at(self, t) -> Motion:
+        """The motion at the times `t` (s, strictly increasing).
+
+        Raises
+        ------
+        MotionError
+            For times not strictly increasing or not finite, or samples at
+            which the motion overflows (naming the first).
+        """
+        t = _checked_times(t)
+        omega, amplitude, home = self._omega, self._amplitude, self._home
+        moved = home != 0  # adding a zero home would turn a displacement of -0.0 into +0.0
+        # Huge amplitudes or times overflow; report the first such sample below
+        # instead of letting numpy print RuntimeWarnings.
+        with np.errstate(all="ignore"):
+            phase = omega * t[:, np.newaxis]
+            q = amplitude * (1 - np.cos(phase))
+            q[:, moved] += home[moved]
+            qd = amplitude * omega * np.sin(phase)
+            qdd = amplitude * omega**2 * np.cos(phase)
+        finite = np.isfinite(q).all(axis=1) & np.isfinite(qd).all(axis=1) & np.isfinite(qdd).all(axis=1)
+        if not finite.all():
+            i = int(np.argmin(finite))
+            values = ", ".join(f"{keyword} = {value!r}" for keyword, value in self._given.items())
+            raise MotionError(
+                f"t = {float(t[i]):.6g} s (sample {i}): the motion of eq. (5) is not finite there"
+                f" ({values}, period = {self._period!r}: too large a value or time?)"
+            )
+        return _checked_motion(t, q, qd, qdd, self._names)
+
+
+def _checked_motion(t, q, qd, qdd, names) -> Motion:
+    """A Motion of arrays already checked as :class:`Motion` checks them, this
+    module's own: made read-only, neither copied nor checked again."""
+    motion = object.__new__(Motion)
+    for name, array in (("t", t), ("q", q), ("qd", qd), ("qdd", qdd)):
+        array.setflags(write=False)
+        object.__setattr__(motion, name, array)
+    object.__setattr__(motion, "names", names)
+    return motion
 
 
 def resample(motion, t):

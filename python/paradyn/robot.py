@@ -305,6 +305,10 @@ class Robot:
         if t.shape != (len(q),):
             raise MotionError(f"t: expected shape ({len(q)},), got {t.shape}")
         check_finite("t", t)
+        return self._evaluate(q, qd, qdd, t, method, threads, outputs, check, limits)
+
+    def _evaluate(self, q, qd, qdd, t, method, threads, outputs, check, limits):
+        """:meth:`evaluate` of arrays already checked: float64, (N, k) and (N,), `t` finite."""
         if method not in METHODS:
             raise ValueError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
         threads = thread_count(threads)
@@ -438,8 +442,7 @@ class Robot:
         if motion.names != self.coordinates:
             raise MotionError(f"motion: its coordinates ({', '.join(motion.names)}) are not the robot's "
                               f"({', '.join(self.coordinates)})")
-        return self.evaluate(motion.q, motion.qd, motion.qdd, t=motion.t, method=method, threads=threads,
-                             outputs=outputs, check=check, limits=limits)
+        return self._evaluate(motion.q, motion.qd, motion.qdd, motion.t, method, threads, outputs, check, limits)
 
 
 

@@ -9,7 +9,6 @@ need, and only when every sample has passed move the files into place.
 
 from __future__ import annotations
 
-import contextlib
 import math
 import shutil
 import sys
@@ -19,11 +18,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .errors import ParadynError
-from .io.atomic import atomic_write
 from .io.motion_csv import read_motion_csv
-from .io.results_csv import format_rows, reaction_keys, reaction_sources, result_sources, results_table
+from .io.results_csv import reaction_keys, run_files
 from .limits import LimitMonitor, Limits
-from .motion import Motion, cosine_motion, resample
+from .motion import Cosine, Motion, resample
 from .robot import Results
 
 CHUNK = 20_000  # samples evaluated at once: about 70 MB of arrays
@@ -46,41 +44,39 @@ class MotionSource:
 
     def __init__(self, trajectory, robot):
         self._trajectory = trajectory
-        self._names = robot.coordinates
-        self._home = robot.home
+        names = robot.coordinates
         if trajectory.kind == "csv":
-            self._motion = read_motion_csv(trajectory.file, self._names)
+            self._motion = read_motion_csv(trajectory.file, names)
             self.samples = len(self._motion.t)
             self.description = f"motion file {trajectory.file}"
         else:
             self._motion = None
+            amplitudes = {f"{name}_amplitude": trajectory.amplitudes.get(name, 0.0) for name in names}
+            self._cosine = Cosine(home=robot.home, names=names, period=trajectory.period, **amplitudes)
             self.samples = trajectory.samples
             self.description = "motion of eq. (5)"
 
     def whole(self) -> Motion:
         """Every sample at once."""
-        return self._motion if self._motion is not None else self._cosine(0, self.samples)
+        return self._motion if self._motion is not None else self._sampled(0, self.samples)
 
     def at(self, t) -> Motion:
         """The motion at times `t` (s) within its span: eq. (5) exactly, or a
         motion file's samples resampled (:func:`paradyn.motion.resample`)."""
         if self._motion is not None:
             return resample(self._motion, t)
-        tr = self._trajectory
-        amplitudes = {f"{name}_amplitude": tr.amplitudes.get(name, 0.0) for name in self._names}
-        return cosine_motion(t, home=self._home, names=self._names, period=tr.period, **amplitudes)
+        return self._cosine.at(t)
 
     def chunks(self, size: int = CHUNK):
         """Yield (offset, Motion) for consecutive chunks of at most `size` samples."""
         for start in range(0, self.samples, size):
             stop = min(start + size, self.samples)
             if self._motion is not None:
-                m = self._motion
-                yield start, Motion(m.t[start:stop], m.q[start:stop], m.qd[start:stop], m.qdd[start:stop], m.names)
+                yield start, self._motion.samples(start, stop)
             else:
-                yield start, self._cosine(start, stop)
+                yield start, self._sampled(start, stop)
 
-    def _cosine(self, start, stop):
+    def _sampled(self, start, stop):
         tr = self._trajectory
         # The same values as np.linspace(0, duration, samples)[start:stop].
         step = tr.duration / (tr.samples - 1)
@@ -146,12 +142,10 @@ def run_to_folder(robot, source: MotionSource, out, *, limits: Limits = Limits()
         When a file cannot be written.
     """
     monitor = LimitMonitor(limits, robot.legs)
-    layout = (robot.coordinates, robot.legs, robot.is_paper)
-    sources = result_sources(*layout)
-    extra = ("jacobian_cond",) + (("limit_violated",) if limits.on_limit == "warn" else ())
-    reaction_columns = reaction_sources(*layout)
-    method = "newton_euler" if reactions else "virtual_powers"
     checked = limits if limits.checked else None
+    method = "newton_euler" if reactions else "virtual_powers"
+    extra = ("jacobian_cond",) + (("limit_violated",) if limits.on_limit == "warn" else ())
+    folded = reaction_keys(robot.is_paper) if reactions else ()
     stride = max(1, math.ceil(source.samples / PLOT_SAMPLES))
     summary = RunSummary(samples=source.samples)
     plotted = []
@@ -163,20 +157,12 @@ def run_to_folder(robot, source: MotionSource, out, *, limits: Limits = Limits()
     except OSError as error:
         raise ParadynError(f"--out {out}: cannot create the folder: {error.strerror or error}") from None
     try:
-        with contextlib.ExitStack() as files:
-            results_file = files.enter_context(atomic_write(out / "results.csv", "wb"))
-            results_file.write((",".join((*(name for name, _, _ in sources), *extra)) + "\n").encode())
-            if reactions:
-                reactions_file = files.enter_context(atomic_write(out / "reactions.csv", "wb"))
-                reactions_file.write((",".join(name for name, _, _ in reaction_columns) + "\n").encode())
+        with run_files(out, robot, extra, reactions) as write:
             for offset, motion in source.chunks():
                 res = robot.run(motion, method=method, threads=threads, limits=checked)
                 flags = monitor.update(res, offset) if checked else np.zeros(len(motion.t), dtype=bool)
-                values = {**res, "limit_violated": flags.astype(np.float64)}
-                results_file.write(format_rows(results_table(values, sources, extra)))
-                if reactions:
-                    reactions_file.write(format_rows(results_table(res, reaction_columns)))
-                _update_peaks(summary.peaks, res, reaction_keys(robot.is_paper) if reactions else ())
+                write({**res, "limit_violated": flags.astype(np.float64)})
+                _update_peaks(summary.peaks, res, folded)
                 first = (-offset) % stride  # keep samples whose index is a multiple of stride
                 plotted.append({key: value[first::stride].copy() for key, value in res.items()})  # not views: free the chunk
                 bar.update(offset + len(motion.t))

@@ -8,11 +8,11 @@ each file is replaced whole or not at all. ``results.csv`` is written before
 the plots, so once it is replaced it holds this run's results.
 """
 
+import dataclasses
 import sys
 
 from ..errors import LimitError, ParadynError, PoseError
 from ..io.results_csv import reaction_keys
-from ..limits import Limits
 from ..runner import run_to_folder
 from ..viz.plots import save_plots, save_reactions_plot
 from .common import DEFAULT_OUT, EPILOG, FORMATTER, add_config_argument, load, output_folder
@@ -110,13 +110,15 @@ def add_command(commands):
 
 def run_command(args):
     """``paradyn run``: evaluate and write chunk by chunk, then plot and summarise."""
+    # The inputs, each read once: the config, its robot and limits, the motion, the folder.
     setup = load(args.config)
     robot, what = setup.robot, setup.what
     limits = setup.config.limits
     if args.on_limit is not None:
-        limits = Limits(**{**limits.__dict__, "on_limit": args.on_limit})
+        limits = dataclasses.replace(limits, on_limit=args.on_limit)
     source = setup.motion_source()
     out = output_folder(args.out)
+    # The run, streaming results.csv; then the plots and the summary.
     try:
         summary = run_to_folder(robot, source, out, limits=limits, reactions=args.reactions,
                                 progress=not args.quiet)

@@ -28,6 +28,8 @@ computed. ``paradyn run`` adds the column ``jacobian_cond`` (the Jacobian's
 condition number), ``limit_violated`` (0 or 1) with ``on_limit = "warn"``.
 """
 
+import contextlib
+
 import numpy as np
 
 from .. import _core
@@ -146,8 +148,54 @@ def write_results_csv(path, results, sources=_PAPER_SOURCES, extra=()):
     # Gather every column first, so that a bad `results` fails before any file is opened.
     table = results_table(results, sources, extra)
     with atomic_write(path, "wb") as file:
-        file.write((",".join((*(name for name, _, _ in sources), *extra)) + "\n").encode())
+        file.write(_header(sources, extra))
         file.write(format_rows(table))
+
+
+def _header(sources, extra):
+    return (",".join((*(name for name, _, _ in sources), *extra)) + "\n").encode()
+
+
+@contextlib.contextmanager
+def run_files(folder, robot, extra=(), reactions=False):
+    """``results.csv`` (and, with `reactions`, ``reactions.csv``) of a run
+    written chunk by chunk into `folder` (which must exist).
+
+    Yields ``write(results)``, which appends the rows of one chunk (a
+    Results-like mapping with the keys of `extra` too). Each file is moved
+    into place, whole, when the block ends without an error; otherwise the
+    files of an earlier run are left as they were.
+
+    Parameters
+    ----------
+    folder : pathlib.Path
+    robot : paradyn.Robot
+        Whose coordinates and legs name the columns.
+    extra : sequence of str
+        Per-sample scalars to add to ``results.csv`` (``jacobian_cond``...).
+    reactions : bool
+
+    Raises
+    ------
+    OSError
+        If a file cannot be written.
+    """
+    layout = (robot.coordinates, robot.legs, robot.is_paper)
+    tables = [("results.csv", result_sources(*layout), tuple(extra))]
+    if reactions:
+        tables.append(("reactions.csv", reaction_sources(*layout), ()))
+    with contextlib.ExitStack() as stack:
+        files = []
+        for name, sources, columns in tables:
+            file = stack.enter_context(atomic_write(folder / name, "wb"))
+            file.write(_header(sources, columns))
+            files.append((file, sources, columns))
+
+        def write(results):
+            for file, sources, columns in files:
+                file.write(format_rows(results_table(results, sources, columns)))
+
+        yield write
 
 
 def read_results_csv(path):
