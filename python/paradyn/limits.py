@@ -14,6 +14,9 @@ reports)::
     on_limit = "error"           # or "warn": go on, report, flag the samples
     singularity_condition = 1e8  # the singularity measure above which a pose is singular
 
+Inside paradyn a bound not set is None, and only None: :meth:`Limits.core`
+turns it into the core's infinite bound, at the call into the core.
+
 A singular pose (the singularity measure of the Jacobian or of a leg's
 Hooke-joint system above ``singularity_condition``, docs/method.md) is
 refused by the model itself, whatever ``on_limit`` says.
@@ -93,7 +96,8 @@ class Limits:
         self.core().validate()
 
     def core(self) -> _core.Limits:
-        """The bounds for the core: a missing one is infinite, not checked."""
+        """The bounds for the core: one not set (None) is the core's infinite
+        bound, not checked; the one place where "no bound" is an infinity."""
         limits = _core.Limits()
         for name in BOUNDS:
             value = getattr(self, name)
