@@ -44,7 +44,7 @@ class MotionSource:
 
     def __init__(self, trajectory, robot):
         self._trajectory = trajectory
-        names = robot.coordinates
+        names, home = robot.coordinates, robot.home
         if trajectory.kind == "csv":
             self._motion = read_motion_csv(trajectory.file, names)
             self.samples = len(self._motion.t)
@@ -52,7 +52,7 @@ class MotionSource:
         else:
             self._motion = None
             amplitudes = {f"{name}_amplitude": trajectory.amplitudes.get(name, 0.0) for name in names}
-            self._cosine = Cosine(home=robot.home, names=names, period=trajectory.period, **amplitudes)
+            self._cosine = Cosine(home=home, names=names, period=trajectory.period, **amplitudes)
             self.samples = trajectory.samples
             self.description = "motion of eq. (5)"
 
@@ -141,6 +141,7 @@ def run_to_folder(robot, source: MotionSource, out, *, limits: Limits = Limits()
     OSError
         When a file cannot be written.
     """
+    layout = (robot.coordinates, robot.legs, robot.is_paper)
     monitor = LimitMonitor(limits, robot.legs)
     checked = limits if limits.checked else None
     method = "newton_euler" if reactions else "virtual_powers"
@@ -157,7 +158,7 @@ def run_to_folder(robot, source: MotionSource, out, *, limits: Limits = Limits()
     except OSError as error:
         raise ParadynError(f"--out {out}: cannot create the folder: {error.strerror or error}") from None
     try:
-        with run_files(out, robot, extra, reactions) as write:
+        with run_files(out, layout, extra, reactions) as write:
             for offset, motion in source.chunks():
                 res = robot.run(motion, method=method, threads=threads, limits=checked)
                 flags = monitor.update(res, offset) if checked else np.zeros(len(motion.t), dtype=bool)

@@ -110,14 +110,14 @@ def add_command(commands):
 
 def run_command(args):
     """``paradyn run``: evaluate and write chunk by chunk, then plot and summarise."""
-    # The inputs, each read once: the config, its robot and limits, the motion, the folder.
+    # The inputs, each read once: the config, its robot and limits, the folder, the motion.
     setup = load(args.config)
     robot, what = setup.robot, setup.what
     limits = setup.config.limits
     if args.on_limit is not None:
         limits = dataclasses.replace(limits, on_limit=args.on_limit)
-    source = setup.motion_source()
     out = output_folder(args.out)
+    source = setup.motion_source()
     # The run, streaming results.csv; then the plots and the summary.
     try:
         summary = run_to_folder(robot, source, out, limits=limits, reactions=args.reactions,

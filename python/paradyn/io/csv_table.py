@@ -8,11 +8,11 @@ same messages in both.
 
 import codecs
 import csv
+import math
 import os
 import pathlib
 from dataclasses import dataclass
 
-from ..arrays import number_problem
 from ..errors import MotionError
 
 
@@ -135,7 +135,7 @@ def parse_cell(text, where):
         value = float(text)
     except ValueError:
         raise MotionError(f"{where}: not a number: {_quoted(text)}") from None
-    if number_problem(value):
+    if not math.isfinite(value):  # float() made it a real number
         raise MotionError(f"{where}: not finite: {_quoted(text)}")
     return value
 

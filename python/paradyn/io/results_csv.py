@@ -157,7 +157,7 @@ def _header(sources, extra):
 
 
 @contextlib.contextmanager
-def run_files(folder, robot, extra=(), reactions=False):
+def run_files(folder, layout, extra=(), reactions=False):
     """``results.csv`` (and, with `reactions`, ``reactions.csv``) of a run
     written chunk by chunk into `folder` (which must exist).
 
@@ -169,8 +169,8 @@ def run_files(folder, robot, extra=(), reactions=False):
     Parameters
     ----------
     folder : pathlib.Path
-    robot : paradyn.Robot
-        Whose coordinates and legs name the columns.
+    layout : tuple
+        ``(coordinates, legs, paper)`` of the robot, as :func:`result_sources` takes them.
     extra : sequence of str
         Per-sample scalars to add to ``results.csv`` (``jacobian_cond``...).
     reactions : bool
@@ -180,7 +180,6 @@ def run_files(folder, robot, extra=(), reactions=False):
     OSError
         If a file cannot be written.
     """
-    layout = (robot.coordinates, robot.legs, robot.is_paper)
     tables = [("results.csv", result_sources(*layout), tuple(extra))]
     if reactions:
         tables.append(("reactions.csv", reaction_sources(*layout), ()))
