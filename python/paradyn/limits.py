@@ -14,6 +14,9 @@ reports)::
     on_limit = "error"           # or "warn": go on, report, flag the samples
     singularity_condition = 1e8  # the singularity measure above which a pose is singular
 
+Inside paradyn a bound not set is None, and only None: :meth:`Limits.core`
+turns it into the core's infinite bound, at the call into the core.
+
 A singular pose (the singularity measure of the Jacobian or of a leg's
 Hooke-joint system above ``singularity_condition``, docs/method.md) is
 refused by the model itself, whatever ``on_limit`` says.
@@ -25,11 +28,12 @@ arguments (:data:`LIMIT_KEYS`, :func:`resolve_limits`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
 from . import _core
+from .arrays import real_number
 from .errors import ConfigError, LimitError
 
 BOUNDS = ("stroke_min", "stroke_max", "force_max", "hooke_angle_max", "ball_angle_max", "platform_tilt_max")
@@ -90,15 +94,16 @@ class Limits:
     def __post_init__(self):
         if self.on_limit not in ("error", "warn"):
             raise ValueError(f'limits.on_limit: expected "error" or "warn", got {self.on_limit!r}')
-        for f in fields(self):
-            value = getattr(self, f.name)
-            if f.name != "on_limit" and value is not None and not (isinstance(value, float) and math.isfinite(value)):
-                raise ValueError(f"limits.{f.name}: expected a finite number, got {value!r}")
+        for name in (*BOUNDS, "singularity_condition"):
+            value = getattr(self, name)
+            if value is not None or name == "singularity_condition":
+                object.__setattr__(self, name, real_number(f"limits.{name}", value, ValueError))
         _core.validate_singularity_condition(self.singularity_condition)
         self.core().validate()
 
     def core(self) -> _core.Limits:
-        """The bounds for the core: a missing one is infinite, not checked."""
+        """The bounds for the core: one not set (None) is the core's infinite
+        bound, not checked; the one place where "no bound" is an infinity."""
         limits = _core.Limits()
         for name in BOUNDS:
             value = getattr(self, name)

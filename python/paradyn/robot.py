@@ -10,14 +10,13 @@
 
 from __future__ import annotations
 
-import math
 import os
 from collections.abc import Mapping
 
 import numpy as np
 
 from . import _core
-from .arrays import check_finite, real_array, thread_count
+from .arrays import check_finite, real_array, real_number, thread_count
 from .errors import ConfigError, MotionError, from_status
 from .mechanism import Mechanism
 from .motion import Motion
@@ -117,6 +116,12 @@ class Robot:
         For an unknown name or an invalid value, naming its config key.
     """
 
+    config_reader = None
+    """``config_reader(path) -> Config``: how :meth:`from_config` reads a file
+    (None: the paper's example). Reading files is the I/O layer's, which
+    builds on the model, not the reverse: :mod:`paradyn.io.config` installs
+    its :func:`~paradyn.io.config.load_config` here."""
+
     def __init__(self, *, singularity_condition=None, **parameters):
         core = _core.Parameters()
         for name, value in parameters.items():
@@ -125,7 +130,7 @@ class Robot:
             key = _PARAMETERS[name]
             setattr(core, name, None if value is None else _parameter_value(key, value))
         if singularity_condition is not None:
-            core.singularity_condition = _number("limits.singularity_condition", singularity_condition)
+            core.singularity_condition = real_number("limits.singularity_condition", singularity_condition, ConfigError)
         self._build(core)
 
     def _build(self, description):
@@ -159,7 +164,7 @@ class Robot:
         robot = cls.__new__(cls)
         core = _core_mechanism(mechanism)
         if singularity_condition is not None:
-            core.singularity_condition = _number("limits.singularity_condition", singularity_condition)
+            core.singularity_condition = real_number("limits.singularity_condition", singularity_condition, ConfigError)
         robot._build(core)
         return robot
 
@@ -180,11 +185,7 @@ class Robot:
             Starting with the file's path: a bad file or a value the model refuses.
         """
         if config is None or isinstance(config, (str, os.PathLike)):
-            # Reading a file is the I/O layer's, which builds on this one:
-            # imported when called, so that the model does not load it.
-            from .io.config import load_config
-
-            config = load_config(config)
+            config = cls.config_reader(config)
         condition = config.limits.singularity_condition
         try:
             if config.mechanism is not None:
@@ -304,6 +305,10 @@ class Robot:
         if t.shape != (len(q),):
             raise MotionError(f"t: expected shape ({len(q)},), got {t.shape}")
         check_finite("t", t)
+        return self._evaluate(q, qd, qdd, t, method, threads, outputs, check, limits)
+
+    def _evaluate(self, q, qd, qdd, t, method, threads, outputs, check, limits):
+        """:meth:`evaluate` of arrays already checked: float64, (N, k) and (N,), `t` finite."""
         if method not in METHODS:
             raise ValueError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
         threads = thread_count(threads)
@@ -437,21 +442,8 @@ class Robot:
         if motion.names != self.coordinates:
             raise MotionError(f"motion: its coordinates ({', '.join(motion.names)}) are not the robot's "
                               f"({', '.join(self.coordinates)})")
-        return self.evaluate(motion.q, motion.qd, motion.qdd, t=motion.t, method=method, threads=threads,
-                             outputs=outputs, check=check, limits=limits)
+        return self._evaluate(motion.q, motion.qd, motion.qdd, motion.t, method, threads, outputs, check, limits)
 
-
-
-def _number(path, value):
-    """`value` as a finite float, or ConfigError naming `path`."""
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise ConfigError(f"{path}: expected a number, got {type(value).__name__}")
-    try:
-        number = float(value)
-    except OverflowError:  # an integer beyond the doubles
-        number = math.inf
-    check_finite(path, number, ConfigError)
-    return number
 
 
 def _core_mechanism(mechanism: Mechanism):
@@ -495,14 +487,7 @@ def _parameter_value(key, value):
     """`value` of the robot parameter `key` (a schema Key) as a finite float, or
     a finite float64 array of shape (3,) or (3, 3); ConfigError naming the key."""
     if key.kind == "number":
-        if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-            raise ConfigError(f"{key.path}: expected a number, got {type(value).__name__}")
-        try:
-            number = float(value)
-        except OverflowError:  # an integer beyond the doubles
-            number = math.inf
-        check_finite(key.path, number, ConfigError)
-        return number
+        return real_number(key.path, value, ConfigError)
     shape = {"vector": (3,), "matrix": (3, 3)}[key.kind]
     try:
         array = np.asarray(value, dtype=np.float64)

@@ -27,7 +27,6 @@ import numpy as np
 from . import _core
 from .arrays import check_finite, thread_count
 from .errors import MotionError
-from .limits import LIMIT_KEYS  # noqa: F401  (cli/common.py imports it from here)
 from .limits import Limits, resolve_limits
 
 MAX_POSES = 5_000_000

@@ -135,7 +135,7 @@ def parse_cell(text, where):
         value = float(text)
     except ValueError:
         raise MotionError(f"{where}: not a number: {_quoted(text)}") from None
-    if not math.isfinite(value):
+    if not math.isfinite(value):  # float() made it a real number
         raise MotionError(f"{where}: not finite: {_quoted(text)}")
     return value
 

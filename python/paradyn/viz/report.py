@@ -307,7 +307,7 @@ def _member_parameters(robot, mechanism):
     derived = (f"<tr><td>L_c</td><td>the singularity measure's length: rms distance of the ball joints from G"
                f'</td><td class="num">{model.characteristic_length:.6g}</td><td>m</td></tr>'
                + "".join(f"<tr><td>rod {_e(leg)}</td><td>the rod's length, |ball joint − Hooke centre| at home</td>"
-                         f'<td class="num">{lengths[i, 1]:.6g}</td><td>m</td></tr>'
+                         f'<td class="num">{model.leg(i).parameters.rod_length:.6g}</td><td>m</td></tr>'
                          for i, (leg, kind) in enumerate(zip(robot.legs, robot.leg_kinds)) if kind == "PUS"))
     return ('<p class="note">The config\'s keys, part by part (docs/mechanisms.md). A key left out takes '
             "its default; a default the model derives is shown as the model resolved it where it "
