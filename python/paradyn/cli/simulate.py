@@ -6,7 +6,7 @@ import sys
 import numpy as np
 
 from .. import control
-from ..errors import LimitError, ParadynError, PoseError
+from ..errors import LimitError, PoseError
 from ..io.simulation_csv import write_simulation_csv
 from ..robot import Robot
 from ..viz.simulation_plots import RUN_LABELS, error_unit, save_simulation_plots

@@ -287,7 +287,7 @@ def summary(grid, home_line, home, gravity):
     if count == 0:
         lines.append("the workspace is empty on this grid")
         return "\n".join(lines)
-    cut, plane = grid.slice_axis, grid.plane
+    cut = grid.slice_axis
     joint = grid.joint_types[cut]
 
     def shown(value):
