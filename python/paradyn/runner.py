@@ -193,7 +193,8 @@ def _update_peaks(peaks, res, reactions):
     fold("power", np.abs(res["power"]).max(axis=0), np.maximum)
     fold("stroke_min", res["stroke"].min(axis=0), np.minimum)
     fold("stroke_max", res["stroke"].max(axis=0), np.maximum)
-    fold("jacobian_cond", res["jacobian_cond"].max(), max)
+    # The singularity measure that limits.singularity_condition bounds: the Jacobian's or a leg's.
+    fold("singularity_measure", max(res["jacobian_cond"].max(), res["leg_cond"].max()), max)
     for key in reactions:
         fold(key, np.linalg.norm(res[key], axis=-1).max(axis=0), np.maximum)
     if reactions:

@@ -138,7 +138,7 @@ def run_command(args):
     print(f"{title}: {summary.samples} samples, t = {first:g} .. {last:g} s")
     print()
     print(summary_table(summary.peaks, robot.legs))
-    print(f"largest singularity measure {summary.peaks['jacobian_cond']:.4g} "
+    print(f"largest singularity measure {summary.peaks['singularity_measure']:.4g} "
           f"(singular above {robot.model.singularity_condition:g})")
     if args.reactions:
         print()
