@@ -195,6 +195,7 @@ nb::dict simulate(const Model& plant, const Model& controller_model, const std::
 
 void bind_dynamics(nb::module_& m) {
   nb::class_<ControlGains>(m, "ControlGains", "The closed loop's e'' + 2 zeta w e' + w^2 e = 0.")
+      .def(nb::init<>(), "The core's default gains.")
       .def(nb::init<double, double>(), "bandwidth"_a, "damping"_a)
       .def_rw("bandwidth", &ControlGains::bandwidth)
       .def_rw("damping", &ControlGains::damping);

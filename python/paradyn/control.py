@@ -25,16 +25,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import _core
 from .arrays import NON_NEGATIVE, POSITIVE, real_number
 from .motion import Motion
 from .schema import PAPER_ROBOT
 
 
+_DEFAULT_GAINS = _core.ControlGains()
+
+
 @dataclass(frozen=True)
 class _Controller:
     reference: Motion
-    bandwidth: float = 20.0
-    damping: float = 1.0
+    bandwidth: float = _DEFAULT_GAINS.bandwidth
+    damping: float = _DEFAULT_GAINS.damping
     model: object = None
 
     def __post_init__(self):
