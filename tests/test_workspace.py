@@ -220,9 +220,8 @@ def paper_map():
 
 
 def test_no_limit_is_checked_unless_given(paper_robot):
-    assert default_limits(paper_robot) == {"stroke_min": -math.inf, "stroke_max": math.inf,
-                                           "force_max": math.inf, "hooke_angle_max": math.inf,
-                                           "ball_angle_max": math.inf, "platform_tilt_max": math.inf}
+    assert default_limits(paper_robot) == dict.fromkeys(("stroke_min", "stroke_max", "force_max", "hooke_angle_max",
+                                                          "ball_angle_max", "platform_tilt_max"))
     limits = resolve_limits(paper_robot, stroke_max=0.5, ball_angle_max=None)
     assert limits.stroke_max == 0.5 and limits.ball_angle_max is None and limits.stroke_min is None
 

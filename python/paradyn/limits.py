@@ -125,10 +125,11 @@ def default_limits(robot) -> dict:
     Returns
     -------
     dict
-        ``{key: value}`` for every key of :data:`LIMIT_KEYS`: ``-inf`` for
-        ``stroke_min``, ``inf`` for the others (no bound).
+        ``{key: None}`` for every key of :data:`LIMIT_KEYS`: None is "not
+        checked", everywhere in paradyn (the core's infinite bound is made
+        by :meth:`Limits.core` alone).
     """
-    return {key: -math.inf if key == "stroke_min" else math.inf for key in LIMIT_KEYS}
+    return dict.fromkeys(LIMIT_KEYS)
 
 
 def resolve_limits(robot=None, **given) -> Limits:
