@@ -62,12 +62,18 @@ def test_every_core_status_is_documented():
         assert f"| `{name}` ({code}) |" in text, f"Status::{name} ({code}) missing from docs/errors.md"
 
 
+@pytest.mark.skipif(not DATA_HPP.exists(), reason="C++ sources not beside the tests")
+def test_the_core_names_every_status_by_its_enumerator():
+    assert _core.STATUS_CODES == {name: code for code, name in enumerate(status_names())}
+
+
 @pytest.mark.skipif(not DATA_CPP.exists(), reason="C++ sources not beside the tests")
 def test_every_status_description_is_documented():
     """describe() of every status, as data.cpp writes it and as the built
     module gives it, appears verbatim in the page."""
     source = DATA_CPP.read_text()
-    described = dict(re.findall(r'case Status::(\w+): return "([^"]*)";', source))
+    describe = source[source.index("const char* describe(Status status) {"):]
+    described = dict(re.findall(r'case Status::(\w+): return "([^"]*)";', describe[:describe.index("\n}\n")]))
     assert set(described) == set(status_names())
     text = doc_text()
     for name, line in described.items():
