@@ -156,3 +156,28 @@ def test_the_core_chooses_a_leg_kind_in_its_dispatch_files_only():
                 if branch.search(line.split("//")[0]):
                     found.append(f"{relative}:{number}: {line.strip()}")
     assert not found, "a leg-kind branch outside the dispatch files:\n" + "\n".join(found)
+
+
+def test_each_per_kind_table_holds_every_kind_of_the_core():
+    from paradyn import _core, sizing
+    from paradyn.export import mjcf
+    from paradyn.viz import drawing, report
+
+    for table in (mjcf.LEG_BODIES, sizing.BUCKLING_LENGTH, report.LEG_RESOLVED, report.LEG_DERIVED,
+                  drawing.LEG_DRAWINGS):
+        assert set(table) == set(_core.LEG_KINDS)
+
+
+def test_the_package_does_not_branch_on_a_leg_kind():
+    # Per-kind knowledge sits in tables keyed by the kind (above); a test of
+    # a kind's name against a literal is a branch that a new kind would pass
+    # through unnoticed.
+    kinds = set(paradyn._core.LEG_KINDS)
+    found = []
+    for module, tree in MODULES.items():
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Compare):
+                literals = [c.value for c in [node.left, *node.comparators] if isinstance(c, ast.Constant)]
+                if kinds & {value for value in literals if isinstance(value, str)}:
+                    found.append(f"{module}:{node.lineno}")
+    assert not found, "a comparison with a leg kind's name: " + ", ".join(found)

@@ -233,8 +233,7 @@ def demands(robot, runs, limits):
         if not high > low:
             raise ConfigError(f"leg {leg}: its stroke does not change over the motions: set limits.stroke_min and "
                               "limits.stroke_max, the cylinder's ends")
-        # UPS: Hooke joint to ball joint at full extension; PUS: the rod out of its cylinder.
-        length = robot.model.leg(i).parameters.closed_length + high if kind == "UPS" else high - low
+        length = BUCKLING_LENGTH[kind](robot.model.leg(i).parameters, low, high)
         out.append(Demand(push=max(float(force[:, i].max()), 0.0), pull=max(float(-force[:, i].min()), 0.0),
                           stroke_min=float(low), stroke_max=float(high), buckling_length=float(length)))
     return out
@@ -449,6 +448,14 @@ def natural_frequencies(robot, cylinders, bulk_modulus, q, *, check=True, thread
         reason = _core.describe_status(status)
         raise from_status(status, f"{where}: {reason}")
     return {key: out[key] for key in ("leg_stiffness", "stiffness", "frequency", "modes")}
+
+
+BUCKLING_LENGTH = {
+    "UPS": lambda own, low, high: own.closed_length + high,  # Hooke joint to ball joint at full extension
+    "PUS": lambda own, low, high: high - low,                 # the rod out of its cylinder
+}
+"""Leg kind -> the length its cylinder buckles over, from its parameters and
+stroke range; one entry per kind of the core (tests/test_layout.py)."""
 
 
 def motion_bandwidth(t, stroke_accel, energy=0.99):

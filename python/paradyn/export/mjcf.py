@@ -131,31 +131,41 @@ def _bodies(robot):
                         platform.inertia, shape=[(origin, ball) for ball in balls],
                         sites=[(f"{leg.name}_ball", ball) for leg, ball in zip(legs, balls)]))
     for i, leg in enumerate(legs):
-        # The leg's own geometry: the ball at the end of the leg of its home
-        # stroke, which the loop closure checks against the platform's.
-        name, base, n0 = leg.name, leg.base, leg.home_axis
-        u, w0 = leg.hooke_axis, leg.hooke_second_axis
-        own = leg.parameters  # the kind's own: UpsLeg or PusLeg
-        if leg.kind == "UPS":
-            ball = base + (own.closed_length + home["stroke"][i]) * n0
-            lower = ball - own.piston_length * n0  # A3, the piston's reference point
-            bodies += [
-                _Body(f"{name}_cross", None, base, "hinge", u, 0.0, base, None),
-                _axial_body(f"{name}_cylinder", f"{name}_cross", base, "hinge", w0, own.cylinder,
-                            own.cylinder_length, n0, shape=[(base, base + own.cylinder_length * n0)]),
-                _axial_body(f"{name}_piston", f"{name}_cylinder", lower, "slide", n0, own.piston,
-                            own.piston_length, n0, shape=[(lower, ball)], sites=[(f"{name}_tip", ball)]),
-            ]
-        else:
-            ball = base + own.rod_length * n0  # the Hooke centre at zero stroke, home
-            bodies += [
-                _Body(f"{name}_slider", None, base, "slide", own.slider_axis, own.slider_mass, base, None,
-                      shape=[(base, base)]),
-                _Body(f"{name}_cross", f"{name}_slider", base, "hinge", u, 0.0, base, None),
-                _axial_body(f"{name}_rod", f"{name}_cross", base, "hinge", w0, own.rod, own.rod_length, n0,
-                            shape=[(base, ball)], sites=[(f"{name}_tip", ball)]),
-            ]
+        bodies += LEG_BODIES[leg.kind](leg, leg.parameters, home["stroke"][i])
     return bodies
+
+
+# Each kind's bodies, in its chain's order (Leg.bodies), from the leg's own
+# geometry: the ball at the end of the leg of its home stroke, which the
+# loop closure checks against the platform's.
+
+def _ups_bodies(leg, own, stroke):
+    name, base, n0, u, w0 = leg.name, leg.base, leg.home_axis, leg.hooke_axis, leg.hooke_second_axis
+    ball = base + (own.closed_length + stroke) * n0
+    lower = ball - own.piston_length * n0  # A3, the piston's reference point
+    return [
+        _Body(f"{name}_cross", None, base, "hinge", u, 0.0, base, None),
+        _axial_body(f"{name}_cylinder", f"{name}_cross", base, "hinge", w0, own.cylinder,
+                    own.cylinder_length, n0, shape=[(base, base + own.cylinder_length * n0)]),
+        _axial_body(f"{name}_piston", f"{name}_cylinder", lower, "slide", n0, own.piston,
+                    own.piston_length, n0, shape=[(lower, ball)], sites=[(f"{name}_tip", ball)]),
+    ]
+
+
+def _pus_bodies(leg, own, stroke):
+    name, base, n0, u, w0 = leg.name, leg.base, leg.home_axis, leg.hooke_axis, leg.hooke_second_axis
+    ball = base + own.rod_length * n0  # the Hooke centre at zero stroke, home
+    return [
+        _Body(f"{name}_slider", None, base, "slide", own.slider_axis, own.slider_mass, base, None,
+              shape=[(base, base)]),
+        _Body(f"{name}_cross", f"{name}_slider", base, "hinge", u, 0.0, base, None),
+        _axial_body(f"{name}_rod", f"{name}_cross", base, "hinge", w0, own.rod, own.rod_length, n0,
+                    shape=[(base, ball)], sites=[(f"{name}_tip", ball)]),
+    ]
+
+
+LEG_BODIES = {"UPS": _ups_bodies, "PUS": _pus_bodies}
+"""Leg kind -> its bodies in MuJoCo's tree; one entry per kind of the core (tests/test_layout.py)."""
 
 
 def _number(value):
@@ -242,9 +252,10 @@ def mjcf(robot, *, title="paradyn") -> str:
         elements[body.name], origins[body.name] = element, body.origin
 
     equality, actuator = ET.SubElement(root, "equality"), ET.SubElement(root, "actuator")
-    for leg, kind in zip(robot.legs, robot.leg_kinds):
+    for i, leg in enumerate(robot.legs):
         ET.SubElement(equality, "connect", name=f"{leg}_ball", site1=f"{leg}_tip", site2=f"{leg}_ball")
-        actuated = f"{leg}_piston" if kind == "UPS" else f"{leg}_slider"
+        layout = robot.model.leg(i)
+        actuated = f"{leg}_{layout.bodies[layout.actuated][0]}"  # the body its actuated joint moves
         ET.SubElement(actuator, "motor", name=leg, joint=actuated, gear="1", ctrllimited="false")
     ET.indent(root)
     return ET.tostring(root, encoding="unicode") + "\n"

@@ -156,22 +156,15 @@ def scene(robot, results, index):
     Scene
     """
     model = robot.model
-    tops = _cylinder_tops(robot, results)
     g = results["platform_position"][index]
     joints = {}
     legs = []
     for i, (name, kind) in enumerate(zip(robot.legs, robot.leg_kinds)):
-        hooke, ball = results["base_joint"][index, i], results["ball_joint"][index, i]
-        joints[joint_label(name, 1)] = hooke
-        if kind == "UPS":
-            piston = results["piston_joint"][index, i]
-            joints[joint_label(name, 3)] = piston
-            legs.append(LegScene(name, kind, (("cylinder", np.array([hooke, tops[index, i]])),
-                                              ("piston", np.array([piston, ball]))), None, None))
-        else:
-            legs.append(LegScene(name, kind, (("rod", np.array([hooke, ball])),), _rail(robot, results, i),
-                                 hooke))
-        joints[joint_label(name, 4)] = ball
+        joints[joint_label(name, 1)] = results["base_joint"][index, i]
+        leg, own_joints = LEG_DRAWINGS[kind].scene(robot, results, index, i)
+        legs.append(leg)
+        joints.update(own_joints)
+        joints[joint_label(name, 4)] = results["ball_joint"][index, i]
     joints["G"] = g
     chain = guide = None
     if chain_is_drawn(robot):
@@ -189,11 +182,24 @@ def scene(robot, results, index):
                  results["ball_joint"][index][order], chain, guide)
 
 
-def _cylinder_tops(robot, results):
-    """The top of each UPS leg's cylinder at every sample, X1 + cylinder length n, shape (N, n, 3) (m)."""
-    lengths = [robot.model.leg(i).parameters.cylinder_length if kind == "UPS" else 0.0
-               for i, kind in enumerate(robot.leg_kinds)]
-    return results["base_joint"] + np.asarray(lengths)[:, None] * results["leg_axis"]
+def _cylinder_top(robot, results, i):
+    """The top of UPS leg `i`'s cylinder at every sample, X1 + cylinder length n, shape (N, 3) (m)."""
+    return results["base_joint"][:, i] + robot.model.leg(i).parameters.cylinder_length * results["leg_axis"][:, i]
+
+
+def _ups_scene(robot, results, index, i):
+    """A UPS leg: its cylinder from X1, its piston from X3 to the ball joint; and X3."""
+    name, hooke, ball = robot.legs[i], results["base_joint"][index, i], results["ball_joint"][index, i]
+    piston = results["piston_joint"][index, i]
+    segments = (("cylinder", np.array([hooke, _cylinder_top(robot, results, i)[index]])),
+                ("piston", np.array([piston, ball])))
+    return LegScene(name, "UPS", segments, None, None), {joint_label(name, 3): piston}
+
+
+def _pus_scene(robot, results, index, i):
+    """A PUS leg: its rod from the slider to the ball joint, its rail."""
+    name, hooke, ball = robot.legs[i], results["base_joint"][index, i], results["ball_joint"][index, i]
+    return LegScene(name, "PUS", (("rod", np.array([hooke, ball])),), _rail(robot, results, i), hooke), {}
 
 
 def _foot_of_origin(point, axis):
@@ -210,6 +216,25 @@ def _rail(robot, results, i):
     stroke = results["stroke"][:, i]
     ends = (stroke.min() - margin, stroke.max() + margin)
     return np.asarray(model.leg_base)[i] + np.outer(ends, axis)
+
+
+@dataclass(frozen=True)
+class _LegDrawing:
+    """How a leg kind is drawn: `scene(robot, results, index, i)` gives its
+    LegScene and its own joints at a sample; `extent(robot, results, i)` the
+    points it reaches over the run, beyond its joints; `force_sign` what a
+    positive force does."""
+
+    scene: object
+    extent: object
+    force_sign: str
+
+
+LEG_DRAWINGS = {
+    "UPS": _LegDrawing(_ups_scene, _cylinder_top, "> 0 pushes"),
+    "PUS": _LegDrawing(_pus_scene, _rail, "> 0 along the slider axis"),
+}
+"""Leg kind -> how it is drawn; one entry per kind of the core (tests/test_layout.py)."""
 
 
 def _distinct(points):
@@ -327,9 +352,8 @@ def run_bounds(robot, results):
     """The box that holds every point drawn over the whole run: (low, high), each shape (3,) (m)."""
     model = robot.model
     points = [np.asarray(model.leg_base), results["ball_joint"].reshape(-1, 3), results["base_joint"].reshape(-1, 3),
-              results["piston_joint"].reshape(-1, 3), _cylinder_tops(robot, results).reshape(-1, 3),
-              results["platform_position"]]
-    points += [_rail(robot, results, i) for i, kind in enumerate(robot.leg_kinds) if kind == "PUS"]
+              results["piston_joint"].reshape(-1, 3), results["platform_position"]]
+    points += [LEG_DRAWINGS[kind].extent(robot, results, i) for i, kind in enumerate(robot.leg_kinds)]
     if chain_is_drawn(robot):
         points.append(results["chain_joint"].reshape(-1, 3))
         if robot.joint_types[0] == "prismatic":
@@ -473,10 +497,11 @@ def _force_colorbar(figure, ax, norm, robot):
     from matplotlib.cm import ScalarMappable
 
     bar = figure.colorbar(ScalarMappable(norm, FORCE_COLORMAP), ax=ax, shrink=0.6, pad=0.08)
-    kinds = set(robot.leg_kinds)
-    sign = {frozenset({"UPS"}): "> 0 pushes", frozenset({"PUS"}): "> 0 along the slider axis"}
+    kinds = sorted(set(robot.leg_kinds), key=robot.leg_kinds.index)
+    sign = (LEG_DRAWINGS[kinds[0]].force_sign if len(kinds) == 1
+            else ", ".join(f"{kind} {LEG_DRAWINGS[kind].force_sign}" for kind in kinds))
     symbol = " $f_{32}$" if robot.is_paper else ""
-    bar.set_label(f"actuator force{symbol} (N), {sign.get(frozenset(kinds), 'UPS > 0 pushes')}")
+    bar.set_label(f"actuator force{symbol} (N), {sign}")
 
 
 def _label_joints(ax, robot, drawn):

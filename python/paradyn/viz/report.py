@@ -269,6 +269,21 @@ def _home_elevations(robot):
     return np.arctan2(legs[:, 2], np.hypot(legs[:, 0], legs[:, 1]))
 
 
+LEG_RESOLVED = {
+    "UPS": lambda own: {"closed_length": own.closed_length, "cylinder.length": own.cylinder_length,
+                        "piston.length": own.piston_length},
+    "PUS": lambda own: {},
+}
+"""Leg kind -> its keys' values as the model resolved them (defaults included)."""
+
+LEG_DERIVED = {
+    "UPS": lambda own: [],
+    "PUS": lambda own: [("rod", "the rod's length, |ball joint − Hooke centre| at home", own.rod_length, "m")],
+}
+"""Leg kind -> (symbol, meaning, value, unit) the model derives for it and no key sets.
+Both tables have one entry per kind of the core (tests/test_layout.py)."""
+
+
 def _member_parameters(robot, mechanism):
     """A member's parameters: one table per part, its keys (:data:`paradyn.schema.FAMILY`) and values."""
     model = robot.model
@@ -283,9 +298,7 @@ def _member_parameters(robot, mechanism):
             rows.append((key.name, key, getattr(joint, key.name), resolved, unit))
         parts.append((f"Chain joint {joint.name} ({joint.joint})", rows))
     for i, leg in enumerate(mechanism.legs):
-        own = model.leg(i).parameters
-        resolved = ({"closed_length": own.closed_length, "cylinder.length": own.cylinder_length,
-                     "piston.length": own.piston_length} if leg.kind == "UPS" else {})
+        resolved = LEG_RESOLVED[leg.kind](model.leg(i).parameters)
         rows = []
         for key in keys_in(FAMILY, "leg").values():
             if key.only_for not in (None, leg.kind):
@@ -306,9 +319,10 @@ def _member_parameters(robot, mechanism):
                       f"<th>meaning</th></tr>{cells}</table>")
     derived = (f"<tr><td>L_c</td><td>the singularity measure's length: rms distance of the ball joints from G"
                f'</td><td class="num">{model.characteristic_length:.6g}</td><td>m</td></tr>'
-               + "".join(f"<tr><td>rod {_e(leg)}</td><td>the rod's length, |ball joint − Hooke centre| at home</td>"
-                         f'<td class="num">{model.leg(i).parameters.rod_length:.6g}</td><td>m</td></tr>'
-                         for i, (leg, kind) in enumerate(zip(robot.legs, robot.leg_kinds)) if kind == "PUS"))
+               + "".join(f"<tr><td>{symbol} {_e(leg)}</td><td>{meaning}</td>"
+                         f'<td class="num">{value:.6g}</td><td>{unit}</td></tr>'
+                         for i, (leg, kind) in enumerate(zip(robot.legs, robot.leg_kinds))
+                         for symbol, meaning, value, unit in LEG_DERIVED[kind](model.leg(i).parameters)))
     return ('<p class="note">The config\'s keys, part by part (docs/mechanisms.md). A key left out takes '
             "its default; a default the model derives is shown as the model resolved it where it "
             "exposes it, else by its rule.</p>" + "".join(tables)
