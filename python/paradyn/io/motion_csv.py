@@ -2,7 +2,6 @@
 optionally, their derivatives (otherwise those of a quintic spline)."""
 
 import numpy as np
-from scipy.interpolate import make_interp_spline
 
 from ..errors import MotionError
 from ..motion import Motion, coordinate_names
@@ -105,6 +104,8 @@ def read_motion_csv(path, names=COORDINATES):
         # Times a few ulps apart (or huge values) overflow the spline.
         with np.errstate(all="ignore"):
             try:
+                from scipy.interpolate import make_interp_spline  # 1 s to import: only when a CSV needs it
+
                 spline = make_interp_spline(t, q, k=_SPLINE_DEGREE, axis=0)
                 qd, qdd = spline(t, nu=1), spline(t, nu=2)
             except (ValueError, np.linalg.LinAlgError) as err:
