@@ -6,6 +6,8 @@ figures or the command line."""
 import ast
 import pathlib
 import re
+import subprocess
+import sys
 
 import pytest
 
@@ -181,3 +183,10 @@ def test_the_package_does_not_branch_on_a_leg_kind():
                 if kinds & {value for value in literals if isinstance(value, str)}:
                     found.append(f"{module}:{node.lineno}")
     assert not found, "a comparison with a leg kind's name: " + ", ".join(found)
+
+
+def test_import_paradyn_leaves_scipy_and_matplotlib_for_later():
+    # Each takes a large part of a second to import: a command imports what it needs when it needs it.
+    code = "import sys, paradyn; print(sorted(m for m in ('scipy', 'matplotlib') if m in sys.modules))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
