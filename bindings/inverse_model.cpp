@@ -26,7 +26,6 @@ using namespace paradyn;
 
 namespace {
 
-using bindings::parallel_for;
 using bindings::Samples;
 
 std::string leg_name(const Model& model, int leg) { return leg >= 0 ? model.leg(leg).name : std::string(); }
@@ -43,7 +42,7 @@ nb::tuple failure_tuple(const Model& model, size_t index, int leg, Status status
 
 // Evaluates every sample, split over `threads` threads (0: all cores), into
 // the named outputs (None: all of the method's). Returns (arrays, failure,
-// limits): failure (index, leg, reason, measure) of the first failing sample
+// limits): failure (index, leg, status, reason, measure) of the first failing sample
 // or None (the arrays then hold stale values, from reused buffers, where
 // samples were not evaluated); with `limits`, the LimitReport and the
 // arrays' "limit_violated" (a bool per sample). With check false a singular
@@ -76,33 +75,19 @@ nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd,
     violated = flags.data;
   }
 
-  const unsigned count = bindings::thread_count(n, threads);
-  const BatchOptions options{check, limits ? &*limits : nullptr};
-  std::vector<Batch> batches;
-  batches.reserve(count);
-  for (unsigned t = 0; t < count; ++t) batches.emplace_back(model, columns, options);
-  parallel_for(n, count, [&](unsigned thread, size_t begin, size_t end) {
-    return batches[thread].run(q.data(), qd.data(), qdd.data(), begin, end, violated);
-  });
-  // Every chunk before a failing one was evaluated: the first failure is the
-  // earliest of the threads' first ones.
-  const auto earliest = std::min_element(batches.begin(), batches.end(), [](const Batch& a, const Batch& b) {
-    return a.failure().index < b.failure().index;
-  });
-  nb::object report = nb::none();
-  if (limits) {
-    LimitReport merged;
-    for (const Batch& batch : batches) merged.merge(batch.limit_report());
-    report = nb::cast(merged);
+  BatchResult found;
+  {
+    nb::gil_scoped_release release;
+    found = run_batch(model, columns, BatchOptions{check, limits ? &*limits : nullptr}, q.data(), qd.data(),
+                      qdd.data(), n, threads, violated);
   }
-  const SampleFailure& f = earliest->failure();
+  const nb::object report = limits ? nb::cast(found.limits) : nb::none();
+  const SampleFailure& f = found.failure;
   if (f.status != Status::ok) return nb::make_tuple(result, failure_tuple(model, f.index, f.leg, f.status, f.measure), report);
   for (size_t c = 0; c < columns.size(); ++c) {
-    size_t first = SIZE_MAX;
-    for (const Batch& batch : batches) first = std::min(first, batch.columns()[c].first_not_finite);
-    if (first != SIZE_MAX) {
+    if (found.first_not_finite[c] != SIZE_MAX) {
       return nb::make_tuple(result,
-                            nb::make_tuple(first, std::string(), std::string("non_finite_result"),
+                            nb::make_tuple(found.first_not_finite[c], std::string(), std::string("non_finite_result"),
                                            not_finite(columns[c].output->name), nb::none()),
                             report);
     }

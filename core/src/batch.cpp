@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "paradyn/energy.hpp"
+#include "paradyn/parallel.hpp"
 
 namespace paradyn {
 namespace {
@@ -419,6 +420,30 @@ bool Batch::run(const double* q, const double* qd, const double* qdd, std::size_
     }
   }
   return true;
+}
+
+BatchResult run_batch(const Model& model, const std::vector<BatchColumn>& columns, BatchOptions options,
+                      const double* q, const double* qd, const double* qdd, std::size_t n, unsigned threads,
+                      bool* violated) {
+  const unsigned count = thread_count(n, threads);
+  std::vector<Batch> batches;
+  batches.reserve(count);
+  for (unsigned t = 0; t < count; ++t) batches.emplace_back(model, columns, options);
+  parallel_for(n, count, [&](unsigned thread, std::size_t begin, std::size_t end) {
+    return batches[thread].run(q, qd, qdd, begin, end, violated);
+  });
+  // Every chunk before a failing one was evaluated: the first failure is the
+  // earliest of the threads' first ones.
+  BatchResult result;
+  result.first_not_finite.assign(columns.size(), std::numeric_limits<std::size_t>::max());
+  for (const Batch& batch : batches) {
+    if (batch.failure().index < result.failure.index) result.failure = batch.failure();
+    result.limits.merge(batch.limit_report());
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      result.first_not_finite[c] = std::min(result.first_not_finite[c], batch.columns()[c].first_not_finite);
+    }
+  }
+  return result;
 }
 
 }  // namespace paradyn

@@ -125,4 +125,21 @@ class Batch {
   bool singular_ = false;
 };
 
+// What a batch of samples found: the first failure (status ok: none), the
+// limits' report, and the first sample of a regular pose whose values of
+// column c were not all finite (max: none).
+struct BatchResult {
+  SampleFailure failure;
+  LimitReport limits;
+  std::vector<std::size_t> first_not_finite;
+};
+
+// n samples of q, qd, qdd (row-major, k values each) into the columns, split
+// over `threads` threads (0: all cores, parallel.hpp), one Batch each; stops
+// handing out samples after a failure. `violated`: a flag per sample, with
+// limits.
+BatchResult run_batch(const Model& model, const std::vector<BatchColumn>& columns, BatchOptions options,
+                      const double* q, const double* qd, const double* qdd, std::size_t n, unsigned threads,
+                      bool* violated = nullptr);
+
 }  // namespace paradyn
