@@ -107,3 +107,34 @@ TEST(Batch, UnknownOutputAndMethodAreNamed) {
 
 }  // namespace
 }  // namespace paradyn
+
+namespace paradyn {
+namespace {
+
+// Over threads, the same values as one thread, and the earliest failure.
+TEST(Batch, ThreadsGiveTheOneThreadResultsAndTheEarliestFailure) {
+  const Model model;
+  const size_t n = 3000;
+  std::vector<double> q, qd, qdd;
+  for (size_t s = 0; s < n; ++s) {
+    const Vec3 pose = model.home() + Vec3(0.05 * std::sin(0.01 * s), 0.1 * std::cos(0.02 * s), 0.0);
+    for (int j = 0; j < 3; ++j) {
+      q.push_back(pose(j));
+      qd.push_back(0.1 * j);
+      qdd.push_back(0.2 * j);
+    }
+  }
+  Columns one(model, n), two(model, n);
+  const BatchResult serial = run_batch(model, one.columns, BatchOptions{}, q.data(), qd.data(), qdd.data(), n, 1);
+  const BatchResult threaded = run_batch(model, two.columns, BatchOptions{}, q.data(), qd.data(), qdd.data(), n, 2);
+  EXPECT_EQ(serial.failure.status, Status::ok);
+  EXPECT_EQ(threaded.failure.status, Status::ok);
+  EXPECT_EQ(one.values, two.values);
+  for (size_t bad : {2900u, 700u}) q[3 * bad] = std::nan("");  // two failing samples: the earlier one is reported
+  const BatchResult failed = run_batch(model, two.columns, BatchOptions{}, q.data(), qd.data(), qdd.data(), n, 2);
+  EXPECT_EQ(failed.failure.index, 700u);
+  EXPECT_EQ(failed.failure.status, Status::non_finite_input);
+}
+
+}  // namespace
+}  // namespace paradyn
