@@ -411,7 +411,7 @@ bool Batch::run(const double* q, const double* qd, const double* qdd, std::size_
     if (options_.limits) {
       limit_values(model_, *options_.limits, data_, diagnostics_values_, !singular_, limit_values_);
       limit_report_.add(static_cast<long>(s), limit_values_);
-      violated[s] = limit_values_.violated;
+      if (violated) violated[s] = limit_values_.violated;
     }
     for (BatchColumn& c : columns_) {
       double* values = c.data + s * c.size;

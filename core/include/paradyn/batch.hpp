@@ -92,8 +92,8 @@ class Batch {
   Batch(const Model& model, std::vector<BatchColumn> columns, BatchOptions options);
 
   // Samples [begin, end) of q, qd, qdd (row-major, k values each) into the
-  // columns; `violated` (with limits) gets a flag per sample. Stops at the
-  // first sample that fails and returns false.
+  // columns; `violated`, if given, gets a flag per sample (with limits).
+  // Stops at the first sample that fails and returns false.
   bool run(const double* q, const double* qd, const double* qdd, std::size_t begin, std::size_t end,
            bool* violated = nullptr);
 
