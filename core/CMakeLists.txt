@@ -51,6 +51,8 @@ function(paradyn_scalar_code target)
   endif()
 endfunction()
 
+find_package(Threads REQUIRED)
+
 function(paradyn_add_core_library target)
   add_library(${target}
     src/paper.cpp
@@ -80,7 +82,8 @@ function(paradyn_add_core_library target)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:include>)
-  target_link_libraries(${target} PUBLIC Eigen3::Eigen)
+  # Threads: run_batch splits a batch over threads (parallel.hpp).
+  target_link_libraries(${target} PUBLIC Eigen3::Eigen Threads::Threads)
   target_compile_features(${target} PUBLIC cxx_std_17)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -158,7 +161,6 @@ if(PARADYN_BUILD_TESTS)
     tests/test_threads.cpp
     tests/test_batch.cpp
   )
-  find_package(Threads REQUIRED)
   target_link_libraries(paradyn_tests PRIVATE paradyn GTest::gtest_main Threads::Threads)
   include(GoogleTest)
   gtest_discover_tests(paradyn_tests)
