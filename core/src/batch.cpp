@@ -281,15 +281,21 @@ const std::vector<Output>& outputs() {
 }
 
 
+namespace {
+std::size_t extent(OutputAxis axis, const Model& model) {
+  return axis == OutputAxis::three ? 3 : static_cast<std::size_t>(model.coordinates());
+}
+}  // namespace
+
 std::vector<std::size_t> Output::shape(const Model& model) const {
   std::vector<std::size_t> out;
-  for (OutputAxis a : axes) out.push_back(a == OutputAxis::three ? 3 : static_cast<std::size_t>(model.coordinates()));
+  for (OutputAxis a : axes) out.push_back(extent(a, model));
   return out;
 }
 
 std::size_t Output::size(const Model& model) const {  // without shape()'s vector: per sample
   std::size_t n = 1;
-  for (OutputAxis a : axes) n *= a == OutputAxis::three ? 3 : static_cast<std::size_t>(model.coordinates());
+  for (OutputAxis a : axes) n *= extent(a, model);
   return n;
 }
 
