@@ -182,16 +182,18 @@ def scene(robot, results, index):
                  results["ball_joint"][index][order], chain, guide)
 
 
-def _cylinder_top(robot, results, i):
-    """The top of UPS leg `i`'s cylinder at every sample, X1 + cylinder length n, shape (N, 3) (m)."""
-    return results["base_joint"][:, i] + robot.model.leg(i).parameters.cylinder_length * results["leg_axis"][:, i]
+def _cylinder_top(robot, results, i, index=slice(None)):
+    """The top of UPS leg `i`'s cylinder, X1 + cylinder length n, at sample `index` (default every
+    sample: shape (N, 3)) (m)."""
+    length = robot.model.leg(i).parameters.cylinder_length
+    return results["base_joint"][index, i] + length * results["leg_axis"][index, i]
 
 
 def _ups_scene(robot, results, index, i):
     """A UPS leg: its cylinder from X1, its piston from X3 to the ball joint; and X3."""
     name, hooke, ball = robot.legs[i], results["base_joint"][index, i], results["ball_joint"][index, i]
     piston = results["piston_joint"][index, i]
-    segments = (("cylinder", np.array([hooke, _cylinder_top(robot, results, i)[index]])),
+    segments = (("cylinder", np.array([hooke, _cylinder_top(robot, results, i, index)])),
                 ("piston", np.array([piston, ball])))
     return LegScene(name, "UPS", segments, None, None), {joint_label(name, 3): piston}
 
