@@ -176,7 +176,7 @@ class OneSample {
                 {"qdd", {k}, nullptr, 1 + 2 * k, k}};
     size_t offset = 1 + 3 * k;
     for (const Output& o : outputs()) {
-      if (!o.available(model) || (o.needs == OutputNeeds::reactions && !reactions)) continue;
+      if (!o.available(model) || !o.by_default(reactions ? Method::newton_euler : Method::virtual_powers)) continue;
       entries_.push_back({o.name, o.shape(model), &o, offset, o.size(model)});
       offset += o.size(model);
     }
@@ -200,16 +200,44 @@ class OneSample {
   std::vector<nb::object> cache_;
 };
 
-// The output table for Python: name -> (axes, unit, meaning, needs, paper only).
+const char* axis_name(OutputAxis axis) {
+  switch (axis) {
+    case OutputAxis::leg: return "leg";
+    case OutputAxis::coordinate: return "coordinate";
+    case OutputAxis::three: return "3";
+    case OutputAxis::parameter: return "parameter";
+  }
+  return "";
+}
+
+const char* needs_name(OutputNeeds needs) {
+  switch (needs) {
+    case OutputNeeds::nothing:
+    case OutputNeeds::virtual_rates: return "";
+    case OutputNeeds::diagnostics: return "diagnostics";
+    case OutputNeeds::reactions: return "reactions";
+    case OutputNeeds::regressor: return "regressor";
+  }
+  return "";
+}
+
+const char* robots_name(OutputFor robots) {
+  switch (robots) {
+    case OutputFor::every_robot: return "";
+    case OutputFor::paper_robot: return "the paper's robot";
+    case OutputFor::friction: return "a robot with friction";
+  }
+  return "";
+}
+
+// The output table for Python: name -> (axes, unit, meaning, needs, the robots it is for; "": every one).
 nb::dict output_table() {
   nb::dict out;
   for (const Output& o : outputs()) {
     std::vector<std::string> axes;
-    for (OutputAxis a : o.axes) axes.push_back(a == OutputAxis::leg ? "leg" : a == OutputAxis::coordinate ? "coordinate" : "3");
-    const char* needs = o.needs == OutputNeeds::reactions     ? "reactions"
-                        : o.needs == OutputNeeds::diagnostics ? "diagnostics"
-                                                              : "";
-    out[o.name] = nb::make_tuple(axes, std::string(o.unit), std::string(o.meaning), std::string(needs), o.paper_only);
+    for (OutputAxis a : o.axes) axes.push_back(axis_name(a));
+    out[o.name] = nb::make_tuple(axes, std::string(o.unit), std::string(o.meaning), std::string(needs_name(o.needs)),
+                                 std::string(robots_name(o.robots)));
   }
   return out;
 }

@@ -36,6 +36,16 @@ Eigen::MatrixX3d leg_rows(const Model& model, Get get) {
   return out;
 }
 
+const char* inertial_kind_name(InertialKind kind) {
+  switch (kind) {
+    case InertialKind::rigid: return "rigid";
+    case InertialKind::axial: return "axial";
+    case InertialKind::point_mass: return "point_mass";
+    case InertialKind::friction: return "friction";
+  }
+  return "";
+}
+
 int checked_index(int index, int count) {
   if (index < 0 || index >= count) throw nb::index_error(("index " + std::to_string(index) + " of " +
                                                           std::to_string(count)).c_str());
@@ -68,7 +78,24 @@ void bind_model(nb::module_& m) {
       .def_rw("platform_mass", &Parameters::platform_mass)
       .def_rw("platform_com", &Parameters::platform_com)
       .def_rw("platform_inertia", &Parameters::platform_inertia, nb::arg().none())
+      // friction.viscous... by flat names, as the paper's other keys.
+      .def_prop_rw(
+          "friction_viscous", [](const Parameters& p) { return p.friction.viscous; },
+          [](Parameters& p, double v) { p.friction.viscous = v; })
+      .def_prop_rw(
+          "friction_coulomb", [](const Parameters& p) { return p.friction.coulomb; },
+          [](Parameters& p, double v) { p.friction.coulomb = v; })
+      .def_prop_rw(
+          "friction_velocity_scale", [](const Parameters& p) { return p.friction.velocity_scale; },
+          [](Parameters& p, double v) { p.friction.velocity_scale = v; })
       .def_rw("singularity_condition", &Parameters::singularity_condition);
+
+  nb::class_<FrictionParameters>(m, "FrictionParameters",
+                                 "An actuator's friction: viscous * rate + coulomb * sign(rate) (docs/identification.md).")
+      .def(nb::init<>())
+      .def_rw("viscous", &FrictionParameters::viscous)
+      .def_rw("coulomb", &FrictionParameters::coulomb)
+      .def_rw("velocity_scale", &FrictionParameters::velocity_scale);
 
   nb::class_<ChainJointParameters>(m, "ChainJointParameters", "One joint of the passive chain (config [[chain]]).")
       .def(nb::init<>())
@@ -117,7 +144,8 @@ void bind_model(nb::module_& m) {
       .def_rw("cylinder", &LegParameters::cylinder)
       .def_rw("piston", &LegParameters::piston)
       .def_rw("slider_mass", &LegParameters::slider_mass)
-      .def_rw("rod", &LegParameters::rod);
+      .def_rw("rod", &LegParameters::rod)
+      .def_rw("friction", &LegParameters::friction);
 
   nb::class_<PlatformParameters>(m, "PlatformParameters", "The platform (config [platform]).")
       .def(nb::init<>())
@@ -196,7 +224,8 @@ void bind_model(nb::module_& m) {
       .def_ro("ball_axis", &Leg::ball_axis)
       .def_ro("hooke_axis", &Leg::hooke_axis, "u")
       .def_ro("hooke_second_axis", &Leg::hooke_second_axis, "w0 = unit(n0 x u)")
-      .def_ro("home_axis", &Leg::home_axis, "n0");
+      .def_ro("home_axis", &Leg::home_axis, "n0")
+      .def_ro("friction", &Leg::friction, "its actuator's");
 
   nb::class_<Model>(m, "Model", "A validated member of the family (immutable).")
       .def(nb::init<const Parameters&>(), "parameters"_a,
@@ -250,6 +279,22 @@ void bind_model(nb::module_& m) {
            nb::rv_policy::reference_internal, "Leg i (0-based), resolved.")
       .def_prop_ro("platform", &Model::platform, nb::rv_policy::reference_internal,
                    "The platform alone, about G in base axes at home.")
+      .def_prop_ro("mechanism", [](const Model& model) { return model.mechanism(); },
+                   "A copy of the description the model was built from (the paper's robot's as a family member).")
+      .def_prop_ro("has_friction", &Model::has_friction, "Whether some actuator has friction.")
+      .def_prop_ro("parameter_names", &Model::parameter_names,
+                   "The inertial and friction parameters pi, force = Y pi (docs/identification.md).")
+      .def_prop_ro("inertial_groups",
+                   [](const Model& model) {
+                     nb::list out;
+                     for (const InertialGroup& g : model.inertial_groups()) {
+                       out.append(nb::make_tuple(g.name, inertial_kind_name(g.kind), g.first, parameter_count(g.kind)));
+                     }
+                     return out;
+                   },
+                   "[(name, kind, first, count)]: the groups of pi, kind 'rigid', 'axial', 'point_mass' or 'friction'.")
+      .def_prop_ro("inertial_parameters", [](const Model& model) { return Eigen::VectorXd(model.inertial_parameters()); },
+                   "(p,): their values, the model's.")
       .def_prop_ro("paper", [](const Model& model) { return model.paper(); },
                    "The paper's robot's own parameters and geometry, or None for another member.");
 

@@ -62,6 +62,7 @@ function(paradyn_add_core_library target)
     src/velocities.cpp
     src/accelerations.cpp
     src/inverse_dynamics.cpp
+    src/regressor.cpp
     src/evaluate.cpp
     src/batch.cpp
     src/energy.cpp
@@ -160,6 +161,7 @@ if(PARADYN_BUILD_TESTS)
     tests/test_allocation.cpp
     tests/test_threads.cpp
     tests/test_batch.cpp
+    tests/test_regressor.cpp
   )
   target_link_libraries(paradyn_tests PRIVATE paradyn GTest::gtest_main Threads::Threads)
   include(GoogleTest)

@@ -66,6 +66,10 @@ inertia_axial = 0
 mass = 4
 com = [0.01, -0.02, 0.03]
 inertia = [[0.1, 0.01, 0], [0.01, 0.2, 0], [0, 0, 0.3]]
+[friction]
+viscous = 100
+coulomb = 20
+velocity_scale = 0.002
 """
 
 
@@ -138,7 +142,7 @@ def test_robot_keys_table():
     assert ROBOT_KEYS["platform_edge"] == "geometry.platform_edge"
     assert ROBOT_KEYS["gravity"] == "gravity"
     assert ROBOT_KEYS["platform_com"] == "platform.com"
-    assert len(set(ROBOT_KEYS.values())) == len(ROBOT_KEYS) == 20
+    assert len(set(ROBOT_KEYS.values())) == len(ROBOT_KEYS) == 23
 
 
 def test_the_schema_s_robot_keys_are_the_core_s_parameters():

@@ -87,7 +87,7 @@ def _described(key):
 def csv_table():
     """The columns of results.csv, as `result_sources` writes them, for a coordinate NAME and a leg X."""
     rows = ["| column | unit | meaning |", "| --- | --- | --- |"]
-    for column, key, _ in (*result_sources(*_GENERIC, True), *((name, name, None) for name in _RUN_EXTRA)):
+    for column, key, _ in (*result_sources(*_GENERIC, True, True), *((name, name, None) for name in _RUN_EXTRA)):
         unit, meaning = _described(key)
         rows.append(f"| `{column}` | {_cell(unit)} | {_cell(meaning)} |")
     return "\n".join(rows) + "\n"

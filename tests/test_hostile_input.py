@@ -45,6 +45,7 @@ HOSTILE = settings(
 )
 
 DOTTED_KEYS = tuple(ROBOT_KEYS.values())
+NUMBER_KEYS = tuple(key for key in DOTTED_KEYS if key not in ("platform.com", "platform.inertia"))
 SAMPLE_WHERE = re.compile(r"t = \S+ s \(sample \d+\)(, leg [ABC])?")
 LINE_WHERE = re.compile(r": line \d+")
 
@@ -137,6 +138,9 @@ RANGES = {
     "geometry.base_offset": (0.02, 0.3),
     "geometry.base_radius": (0.8, 3.0),
     "passive_link.mass": (0.1, 20.0),
+    "friction.viscous": (0.0, 500.0),
+    "friction.coulomb": (0.0, 100.0),
+    "friction.velocity_scale": (1e-4, 0.1),
     "cylinder.mass": (0.1, 20.0),
     "cylinder.com": (0.0, 2.0),
     "cylinder.inertia_transverse": (0.01, 2.0),
@@ -287,8 +291,9 @@ def assert_consistent(robot, results):
                                  1e-9 * (1 + np.abs(results["power"])))
     cond = np.maximum(results["jacobian_cond"], results["leg_cond"].max(axis=1))
     well = cond < 1e8
-    # Energy balance: d/dt (kinetic + potential) equals the actuators' power.
-    total = results["power"].sum(axis=1)
+    # Energy balance: d/dt (kinetic + potential) equals the actuators' power less the friction's.
+    friction = results["friction"] * results["stroke_rate"] if "friction" in results else 0.0
+    total = (results["power"] - friction).sum(axis=1)
     gap = np.abs(total - results["mechanical_power"])
     size = 1 + np.abs(results["power"]).sum(axis=1) + np.abs(results["mechanical_power"])
     bound = 1e-10 + 1e-12 * cond
@@ -335,7 +340,7 @@ EXTREMES = [1e308, -1e308, 1.7976931348623157e308, 1e-308, -1e-308, 5e-324, 0.0,
 
 
 @settings(HOSTILE, max_examples=200)
-@given(dotted=st.sampled_from(DOTTED_KEYS[:-2] + tuple(f"trajectory.{k}" for k in COSINE_RANGES)
+@given(dotted=st.sampled_from(NUMBER_KEYS + tuple(f"trajectory.{k}" for k in COSINE_RANGES)
                               + tuple(f"limits.{k}" for k in LIMIT_RANGES)),
        value=st.sampled_from(EXTREMES), method=st.sampled_from(paradyn.METHODS))
 def test_huge_and_tiny_numbers(dotted, value, method):
@@ -416,7 +421,7 @@ def malformed_configs(draw, kind=None):
     kind = kind or draw(st.sampled_from(CONFIG_FAULTS))
     crlf = draw(st.booleans())
     if kind == "wrong type":
-        dotted = draw(st.sampled_from(DOTTED_KEYS[:-2] + tuple(f"trajectory.{k}" for k in COSINE_RANGES)
+        dotted = draw(st.sampled_from(NUMBER_KEYS + tuple(f"trajectory.{k}" for k in COSINE_RANGES)
                                       + tuple(f"limits.{k}" for k in LIMIT_RANGES)))
         table, _, key = dotted.rpartition(".")
         value = draw(WRONG_FOR_NUMBER)

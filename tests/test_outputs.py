@@ -19,9 +19,14 @@ def test_subset_has_the_values_of_the_full_batch(paper_robot, rng):
 
 def test_outputs_are_the_documented_ones(paper_robot, rng):
     q, qd, qdd = random_motion(rng, paper_robot.home_height, 3)
-    assert set(paper_robot.evaluate(q, qd, qdd)) == {"t", "q", "qd", "qdd", *paradyn.OUTPUTS}
+    # Without friction, no friction; the regressor only by name.
+    default = {"t", "q", "qd", "qdd", *paradyn.OUTPUTS} - {"friction", "regressor"}
+    assert set(paper_robot.evaluate(q, qd, qdd)) == default
     newton = paper_robot.evaluate(q, qd, qdd, method="newton_euler")
-    assert set(newton) == {"t", "q", "qd", "qdd", *paradyn.OUTPUTS, *paradyn.REACTIONS}
+    assert set(newton) == {*default, *paradyn.REACTIONS}
+    rough = paradyn.Robot(friction_coulomb=10.0)
+    assert set(rough.evaluate(q, qd, qdd)) == {*default, "friction"}
+    assert "computed only when asked for by name" in paradyn.OUTPUTS["regressor"][2]
 
 
 @pytest.mark.parametrize("names, method", [(("forces",), "virtual_powers"), (("ball_force",), "virtual_powers")])

@@ -6,12 +6,13 @@
 
 #include "paradyn/energy.hpp"
 #include "paradyn/parallel.hpp"
+#include "paradyn/regressor.hpp"
 
 namespace paradyn {
 namespace {
 
 using S = const SampleView&;
-constexpr auto L = OutputAxis::leg, K = OutputAxis::coordinate, X = OutputAxis::three;
+constexpr auto L = OutputAxis::leg, K = OutputAxis::coordinate, X = OutputAxis::three, P = OutputAxis::parameter;
 
 // Writes the values of a vector or matrix (row by row) to out.
 template <typename Matrix>
@@ -50,7 +51,7 @@ const std::vector<Output>& outputs() {
   static const std::vector<Output> table = {
       {"lambda_D", {}, "m", "passive leg's stroke, z - l1 - l6 (eq. 8)",
        Stage::positions,
-       [](S s, double* o) { *o = s.data.q(0) - s.model.home()(0); }, OutputNeeds::nothing, true},
+       [](S s, double* o) { *o = s.data.q(0) - s.model.home()(0); }, OutputNeeds::nothing, OutputFor::paper_robot},
       {"stroke", {L}, "m", "actuator stroke: UPS |A4 - A1| - closed length (eq. 9-10); PUS the slider's travel",
        Stage::positions,
        [](S s, double* o) { put(o, s.data.stroke); }},
@@ -81,11 +82,23 @@ const std::vector<Output>& outputs() {
        "actuator force by virtual powers (eq. 19-21): UPS along +n on the piston, PUS along +axis on the slider",
        Stage::dynamics,
        [](S s, double* o) { put(o, s.data.force); }},
+      {"friction", {L}, "N", "the actuator friction's share of force: viscous * stroke_rate + coulomb * sign(stroke_rate)",
+       Stage::dynamics,
+       [](S s, double* o) { put(o, s.data.friction); }, OutputNeeds::nothing, OutputFor::friction},
       {"power", {L}, "W", "actuator power f * stroke_rate (p32 = f32 v32)", Stage::dynamics,
        [](S s, double* o) { put(o, s.data.power); }},
       {"jacobian", {L, K}, "m/m, m/rad", "stroke rates = jacobian @ qd",
        Stage::velocities,
        [](S s, double* o) { put(o, s.data.jacobian); }},
+      {"regressor", {L, P}, "N per parameter",
+       "Y, force = Y @ pi: [actuator, parameter] for Robot.inertial_parameters (regressor.hpp)",
+       Stage::accelerations,
+       [](S s, double* o) {
+         regressor(s.model, s.data,
+                   Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                       o, s.model.legs(), s.model.parameter_count()));
+       },
+       OutputNeeds::regressor},
       {"generalized_force", {K}, "N, N m", "the bodies' inertia and weight in the coordinates: M(q) qdd + h(q, qd)",
        Stage::dynamics,
        [](S s, double* o) { put(o, s.data.generalized_force); }},
@@ -211,7 +224,7 @@ const std::vector<Output>& outputs() {
       {"potential_energy", {}, "J", "potential energy, sum of m g z_com",
        Stage::positions,
        [](S s, double* o) { *o = potential_energy(s.model, s.data); }},
-      {"mechanical_power", {}, "W", "d/dt (kinetic + potential); equals the sum of the powers",
+      {"mechanical_power", {}, "W", "d/dt (kinetic + potential); equals the sum of the powers less the friction's",
        Stage::accelerations,
        [](S s, double* o) { *o = mechanical_power(s.model, s.data); }},
 
@@ -260,16 +273,16 @@ const std::vector<Output>& outputs() {
        OutputNeeds::reactions},
       {"passive_prismatic_force", {X}, "N", "on link 1 by the base; horizontal (none along z)",
        Stage::dynamics,
-       [](S s, double* o) { put(o, s.reactions.chain_joint_force[0]); }, OutputNeeds::reactions, true},
+       [](S s, double* o) { put(o, s.reactions.chain_joint_force[0]); }, OutputNeeds::reactions, OutputFor::paper_robot},
       {"passive_prismatic_moment", {X}, "N m", "on link 1 by the base, about D1",
        Stage::dynamics,
-       [](S s, double* o) { put(o, s.reactions.chain_joint_moment[0]); }, OutputNeeds::reactions, true},
+       [](S s, double* o) { put(o, s.reactions.chain_joint_moment[0]); }, OutputNeeds::reactions, OutputFor::paper_robot},
       {"platform_hooke_force", {X}, "N", "on the platform by link 1, at G",
        Stage::dynamics,
-       [](S s, double* o) { put(o, s.reactions.chain_joint_force[2]); }, OutputNeeds::reactions, true},
+       [](S s, double* o) { put(o, s.reactions.chain_joint_force[2]); }, OutputNeeds::reactions, OutputFor::paper_robot},
       {"platform_hooke_moment", {X}, "N m", "on the platform by link 1, about G; none along x0 nor the platform's y",
        Stage::dynamics,
-       [](S s, double* o) { put(o, s.reactions.chain_joint_moment[2]); }, OutputNeeds::reactions, true},
+       [](S s, double* o) { put(o, s.reactions.chain_joint_moment[2]); }, OutputNeeds::reactions, OutputFor::paper_robot},
       {"newton_euler_force", {L}, "N", "the actuator forces by Newton-Euler: prismatic_force along the actuated axis",
        Stage::dynamics,
        [](S s, double* o) { put(o, s.reactions.actuator_force); }, OutputNeeds::reactions},
@@ -283,9 +296,28 @@ const std::vector<Output>& outputs() {
 
 namespace {
 std::size_t extent(OutputAxis axis, const Model& model) {
-  return axis == OutputAxis::three ? 3 : static_cast<std::size_t>(model.coordinates());
+  switch (axis) {
+    case OutputAxis::leg:
+    case OutputAxis::coordinate: return static_cast<std::size_t>(model.coordinates());
+    case OutputAxis::three: return 3;
+    case OutputAxis::parameter: return static_cast<std::size_t>(model.parameter_count());
+  }
+  return 0;
 }
 }  // namespace
+
+bool Output::available(const Model& model) const {
+  switch (robots) {
+    case OutputFor::every_robot: return true;
+    case OutputFor::paper_robot: return model.paper().has_value();
+    case OutputFor::friction: return model.has_friction();
+  }
+  return false;
+}
+
+bool Output::by_default(Method method) const {
+  return needs != OutputNeeds::regressor && (method == Method::newton_euler || needs != OutputNeeds::reactions);
+}
 
 std::vector<std::size_t> Output::shape(const Model& model) const {
   std::vector<std::size_t> out;
@@ -338,8 +370,7 @@ std::vector<const Output*> select_outputs(const Model& model, Method method, con
   std::vector<const Output*> wanted;
   for (const Output& o : outputs()) {
     if (!o.available(model)) continue;
-    const bool asked = names ? std::find(names->begin(), names->end(), o.name) != names->end()
-                             : newton || o.needs != OutputNeeds::reactions;
+    const bool asked = names ? std::find(names->begin(), names->end(), o.name) != names->end() : o.by_default(method);
     if (asked) wanted.push_back(&o);
   }
   return wanted;
@@ -373,7 +404,7 @@ Batch::Batch(const Model& model, std::vector<BatchColumn> columns, BatchOptions 
   for (const BatchColumn& c : columns_) {
     reactions_ |= c.output->needs == OutputNeeds::reactions;
     diagnostics_ |= c.output->needs == OutputNeeds::diagnostics;
-    virtual_rates_ |= c.output->needs == OutputNeeds::virtual_rates;
+    virtual_rates_ |= c.output->needs == OutputNeeds::virtual_rates || c.output->needs == OutputNeeds::regressor;
   }
 }
 

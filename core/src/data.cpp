@@ -45,13 +45,14 @@ const char* status_name(Status status) {
 Data::Data(const Model& model) : coordinates(model.coordinates()) {
   const int k = coordinates;
   for (VecX* v : {&q, &qd, &qdd, &stroke, &phi10, &phi21, &hooke_sine, &stroke_rate, &leg_condition, &stroke_accel,
-                  &generalized_force, &force, &power, &bias_force}) {
+                  &generalized_force, &force, &friction, &power, &bias_force}) {
     v->setZero(k);
   }
   jacobian.setZero(k, k);
   jacobian_inverse.setZero(k, k);
   mass_matrix.setZero(k, k);
   leg_condition.setOnes(k);
+  for (Mat3& r : chain_rotation) r.setIdentity();
   for (int j = 0; j < k; ++j) {
     const ChainJoint& joint = model.joint(j);
     chain.joint_type[j] = joint.type;

@@ -2,6 +2,7 @@
 
 #include "paradyn/algorithms.hpp"
 #include "paradyn/dynamics.hpp"
+#include "paradyn/friction.hpp"
 
 namespace paradyn {
 
@@ -15,11 +16,18 @@ void bias_force(const Model& model, Data& data) {
 namespace {
 
 template <int K>
-Status solve(const Data& data, VectorRef force, VecX& qdd) {
+Status solve(const Model& model, const Data& data, VectorRef force, VecX& qdd) {
   using VecK = Eigen::Matrix<double, K, 1>;
   const Eigen::LLT<Eigen::Matrix<double, K, K>> cholesky(fixed<K, K>(data.mass_matrix));
   if (cholesky.info() != Eigen::Success) return Status::singular_mass_matrix;
-  const VecK generalized = fixed<K, K>(data.jacobian).transpose() * fixed<K, 1>(force) - fixed<K, 1>(data.bias_force);
+  // What reaches the bodies: the actuator forces less their friction, its
+  // sign smoothed so that the motion stays continuous through rest.
+  VecK driving = fixed<K, 1>(force);
+  for (int i = 0; i < K; ++i) {
+    const FrictionParameters& friction = model.leg(i).friction;
+    if (has_friction(friction)) driving(i) -= smooth_friction_force(friction, data.stroke_rate(i));
+  }
+  const VecK generalized = fixed<K, K>(data.jacobian).transpose() * driving - fixed<K, 1>(data.bias_force);
   const VecK result = cholesky.solve(generalized);
   if (!result.allFinite()) return Status::non_finite_result;
   qdd = result;
@@ -37,7 +45,7 @@ Status forward_dynamics(const Model& model, Data& data, VectorRef q, VectorRef q
   bias_force(model, data);
   mass_matrix(model, data);
   return with_coordinates(model.coordinates(),
-                          [&](auto K) { return solve<decltype(K)::value>(data, force, qdd); });
+                          [&](auto K) { return solve<decltype(K)::value>(model, data, force, qdd); });
 }
 
 }  // namespace paradyn

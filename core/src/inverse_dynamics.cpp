@@ -1,4 +1,5 @@
 #include "paradyn/algorithms.hpp"
+#include "paradyn/friction.hpp"
 
 namespace paradyn {
 namespace {
@@ -23,7 +24,14 @@ void inverse_dynamics_k(const Model& model, Data& data) {
     tau.noalias() += fixed<3, K>(data.ball_velocity_map[i]).transpose() * at_ball;
   }
   fixed<K, 1>(data.generalized_force) = tau;
-  const VecK force = fixed<K, K>(data.jacobian_inverse).transpose() * tau;
+  VecK force = fixed<K, K>(data.jacobian_inverse).transpose() * tau;
+  // The actuators' friction, on top of the bodies' forces; an exact zero
+  // without it, whatever the rate.
+  for (int i = 0; i < K; ++i) {
+    const FrictionParameters& friction = model.leg(i).friction;
+    data.friction(i) = has_friction(friction) ? friction_force(friction, data.stroke_rate(i)) : 0.0;
+    if (has_friction(friction)) force(i) += data.friction(i);
+  }
   fixed<K, 1>(data.force) = force;
   fixed<K, 1>(data.power) = force.cwiseProduct(fixed<K, 1>(data.stroke_rate));  // p32 = v32 f32
 }

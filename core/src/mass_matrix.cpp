@@ -8,17 +8,8 @@ namespace {
 template <int Joints, int N, typename Matrix>
 void add_body(const Chain<N>& c, int k, Matrix& mass) {
   if (!c.massive[k] && !c.rotational[k]) return;
-  Eigen::Matrix<double, 3, Joints> linear = Eigen::Matrix<double, 3, Joints>::Zero();
-  Eigen::Matrix<double, 3, Joints> angular = Eigen::Matrix<double, 3, Joints>::Zero();
-  const Vec3 com = c.origin[k] + c.com[k];
-  for (int j = 0; j <= k && j < Joints; ++j) {
-    if (c.joint_type[j] == JointType::revolute) {
-      angular.col(j) = c.axis[j];
-      linear.col(j) = c.axis[j].cross(com - c.origin[j]);
-    } else {
-      linear.col(j) = c.axis[j];
-    }
-  }
+  Eigen::Matrix<double, 3, Joints> linear, angular;
+  body_jacobian<Joints>(c, k, c.origin[k] + c.com[k], linear, angular);
   if (c.massive[k]) mass.noalias() += c.mass[k] * linear.transpose() * linear;
   if (c.rotational[k]) mass.noalias() += angular.transpose() * c.inertia[k] * angular;
 }

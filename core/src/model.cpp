@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "paradyn/algorithms.hpp"
+#include "paradyn/friction.hpp"
 #include "legs/dispatch.hpp"
 #include "validation.hpp"
 
@@ -104,10 +105,40 @@ Leg leg_model(const LegParameters& p, const std::string& key, const Vec3& platfo
         leg.layout = legs::layout(kind);
       },
       legs::type_of(p.kind));
+  validation::require_friction(key + ".friction", p.friction);
+  leg.friction = p.friction;
   return leg;
 }
 
+// A rigid body's parameters about its reference point, in its own axes: m,
+// m c, and the inertia I_C + m (|c|^2 1 - c c^T) (parallel axes).
+std::vector<double> rigid_parameters(const Body& body) {
+  const double m = body.mass;
+  const Vec3& c = body.com;
+  const Mat3 about = body.inertia + m * (c.squaredNorm() * Mat3::Identity() - c * c.transpose());
+  return {m, m * c(0), m * c(1), m * c(2), about(0, 0), about(0, 1), about(0, 2), about(1, 1), about(1, 2), about(2, 2)};
+}
+
+// An axisymmetric body's: m, m c, I_t + m c^2 (parallel axes), I_a.
+std::vector<double> axial_parameters(const AxialBody& body) {
+  const double m = body.mass, c = body.com;
+  return {m, m * c, body.inertia_transverse + m * c * c, body.inertia_axial};
+}
+
 }  // namespace
+
+const char* parameter_name(InertialKind kind, int index) {
+  static const char* const rigid[] = {"m", "mx", "my", "mz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
+  static const char* const axial[] = {"m", "mc", "I_transverse", "I_axial"};
+  static const char* const friction[] = {"viscous", "coulomb"};
+  switch (kind) {
+    case InertialKind::rigid: return rigid[index];
+    case InertialKind::axial: return axial[index];
+    case InertialKind::point_mass: return "m";
+    case InertialKind::friction: return friction[index];
+  }
+  return "";
+}
 
 bool is_identifier(const std::string& name) {
   const auto ascii = [](char c, bool digit) {
@@ -192,6 +223,30 @@ Model::Model(const Mechanism& m, std::optional<PaperRobot> paper) : mechanism_(m
     if (chain_[j].type == JointType::revolute) column_scale_(j) = 1.0 / characteristic_length_;
   }
 
+  // pi: the platform about G, each chain body with mass about its joint's
+  // point, then leg by leg its bodies and its actuator's friction.
+  add_group({InertialKind::rigid, "platform", 0, -1, coordinates_ - 1, ReferencePoint::platform},
+            rigid_parameters(platform_));
+  for (int j = 0; j < coordinates_; ++j) {
+    const Body& link = chain_[j].link;
+    if (link.mass == 0.0 && link.inertia.isZero(0.0)) continue;
+    add_group({InertialKind::rigid, "chain." + chain_[j].name, 0, -1, j}, rigid_parameters(link));
+  }
+  for (int i = 0; i < coordinates_; ++i) {
+    const Leg& leg = legs_[i];
+    const LegInertialBodies bodies = legs::visit(leg, [](const auto& kind) { return legs::inertial_bodies(kind); });
+    for (int b = 0; b < bodies.count; ++b) {
+      const LegInertialBody& body = bodies.body[b];
+      std::vector<double> values = axial_parameters(body.properties);
+      values.resize(static_cast<size_t>(paradyn::parameter_count(body.kind)));
+      add_group({body.kind, "leg." + leg.name + "." + body.name, 0, i, body.body, body.reference, body.direction},
+                values);
+    }
+    add_group({InertialKind::friction, "leg." + leg.name + ".friction", 0, i},
+              {leg.friction.viscous, leg.friction.coulomb});
+    has_friction_ |= paradyn::has_friction(leg.friction);
+  }
+
   // The home pose must be one the legs hold and fix.
   Data data(*this);
   Status status = positions(*this, data, home_);
@@ -202,6 +257,17 @@ Model::Model(const Mechanism& m, std::optional<PaperRobot> paper) : mechanism_(m
     reject("the home pose" + where + ":", std::string(describe(status)) +
                                                (is_singular(status) ? " (singularity measure " + text(measure) + ")" : ""));
   }
+}
+
+void Model::add_group(InertialGroup group, const std::vector<double>& values) {
+  group.first = parameter_count();
+  const Eigen::Index size = inertial_parameters_.size();
+  inertial_parameters_.conservativeResize(size + static_cast<Eigen::Index>(values.size()));
+  for (size_t v = 0; v < values.size(); ++v) {
+    inertial_parameters_(size + static_cast<Eigen::Index>(v)) = values[v];
+    parameter_names_.push_back(group.name + "." + parameter_name(group.kind, static_cast<int>(v)));
+  }
+  inertial_groups_.push_back(std::move(group));
 }
 
 }  // namespace paradyn

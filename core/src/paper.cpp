@@ -58,9 +58,15 @@ PaperRobot paper_robot(const Parameters& given) {
                  ") must be less than geometry.piston_length + geometry.cylinder_offset (" +
                  text(home_leg_length) + ") to derive the default geometry.base_radius");
     }
-    p.base_radius = std::sqrt(home_leg_length * home_leg_length - robot.home_height * robot.home_height) +
-                    robot.platform_radius;
+    const double reach = std::sqrt(home_leg_length * home_leg_length - robot.home_height * robot.home_height);
+    p.base_radius = reach + robot.platform_radius;
     require_finite("geometry.base_radius (default (l3 + l5) cos(beta) + l4)", *p.base_radius);
+    // A platform so much larger than its legs that l0 - l4 rounds off their reach.
+    if (!(std::abs((*p.base_radius - robot.platform_radius) - reach) <= 1e-9 * reach)) {
+      reject("geometry.platform_edge", "is too large beside the legs: the default geometry.base_radius " +
+                                           text(*p.base_radius) + " loses their reach " + text(reach) +
+                                           " to round-off");
+    }
   }
   robot.base_radius = *p.base_radius;
   // At home each leg rises at beta from the base to the platform; lying
@@ -72,6 +78,7 @@ PaperRobot paper_robot(const Parameters& given) {
                                        text(sin_beta) + ")");
   }
 
+  validation::require_friction("friction", p.friction);
   resolve_rod("cylinder", p.cylinder_mass, p.cylinder_length, p.cylinder_com, p.cylinder_inertia_transverse,
               p.cylinder_inertia_axial);
   resolve_rod("piston", p.piston_mass, p.piston_length, p.piston_com, p.piston_inertia_transverse,
@@ -140,6 +147,7 @@ Mechanism paper_mechanism(const PaperRobot& robot) {
     // c3 is measured from A3, the family's piston com from A4: l3 - c3.
     leg.piston = {p.piston_mass, p.piston_length - *p.piston_com, p.piston_inertia_transverse,
                   p.piston_inertia_axial, p.piston_length};
+    leg.friction = p.friction;
     m.legs.push_back(leg);
   }
   return m;

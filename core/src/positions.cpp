@@ -51,6 +51,7 @@ void place_chain(const Model& model, Data& data, const Eigen::Matrix<double, K, 
       c.origin[j] = point + angle * axis;
     }
     c.axis[j] = axis;
+    data.chain_rotation[j] = R;
     const Body& body = joint.body;
     c.mass[j] = body.mass;
     c.com[j].noalias() = R * body.com;

@@ -10,7 +10,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "paradyn/types.hpp"
+#include "paradyn/mechanism.hpp"
 
 namespace paradyn::validation {
 
@@ -56,13 +56,14 @@ inline Vec3 unit_vector(const std::string& key, const Vec3& v) {
 
 // Transverse and axial moments of an axisymmetric body about its centre of
 // mass: non-negative, and the triangle inequality I_a <= 2 I_t that every
-// real mass distribution satisfies. `transverse_key` names
+// real mass distribution satisfies, to the round-off of a parallel-axis
+// shift (an identified body may lie on the bound). `transverse_key` names
 // inertia_transverse, or what its default came from.
 inline void require_axial_inertia(const std::string& table, const std::string& transverse_key, double transverse,
                                   double axial) {
   require_non_negative(transverse_key, transverse);
   require_non_negative(table + ".inertia_axial", axial);
-  if (axial > 2.0 * transverse) reject(table + ".inertia_axial", "must not exceed 2 * inertia_transverse", axial);
+  if (axial > 2.0 * transverse + 1e-12 * axial) reject(table + ".inertia_axial", "must not exceed 2 * inertia_transverse", axial);
 }
 
 // A symmetric inertia tensor whose principal moments are non-negative and
@@ -87,6 +88,14 @@ inline void require_inertia_tensor(const std::string& key, const Mat3& inertia, 
     reject(key, "must satisfy the triangle inequality of a real body (principal moments " + text(moments(0)) +
                     ", " + text(moments(1)) + ", " + text(moments(2)) + ")");
   }
+}
+
+// An actuator's friction, `table` its key ("leg.A.friction"): coefficients
+// that take power (non-negative), a positive velocity scale.
+inline void require_friction(const std::string& table, const FrictionParameters& friction) {
+  require_non_negative(table + ".viscous", friction.viscous);
+  require_non_negative(table + ".coulomb", friction.coulomb);
+  require_positive(table + ".velocity_scale", friction.velocity_scale);
 }
 
 }  // namespace paradyn::validation

@@ -157,6 +157,7 @@ TEST(Allocation, NoneInTheLoopOfEveryKind) {
     Hydraulics hydraulics;
     for (Cylinder& c : hydraulics.cylinder) c = {2e-3, 1e-3, 1e-4, 1e-4, -10.0, 10.0};  // areas, volumes, ends
     Vibration vibration(model);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> y(model.legs(), model.parameter_count());
     VecX qdd, f, q, qd;
     int failures = 0;
     double sink = 0.0;
@@ -165,6 +166,8 @@ TEST(Allocation, NoneInTheLoopOfEveryKind) {
         const testing::Motion& m = motions[s];
         if (evaluate(model, data, m.q0, m.qd0, m.qdd0) != Status::ok) ++failures;
         virtual_velocities(model, data);
+        regressor(model, data, y);
+        sink += y.sum();
         if (newton_euler(model, data, reactions) != Status::ok) ++failures;
         diagnostics(model, data, diag);
         limit_values(model, limits, data, diag, true, values);

@@ -144,6 +144,27 @@ class Rod:
 
 
 @dataclass(frozen=True)
+class Friction:
+    """An actuator's friction (a leg's ``friction`` inline table): the
+    actuator force is the bodies' plus ``viscous λ̇ + coulomb sign(λ̇)``.
+
+    Attributes
+    ----------
+    viscous : float
+        ``Fv`` (N s/m).
+    coulomb : float
+        ``Fc`` (N).
+    velocity_scale : float
+        ``v_s`` (m/s): forward dynamics and simulation take ``sign(λ̇)`` as
+        ``tanh(λ̇ / v_s)``.
+    """
+
+    viscous: float = 0.0
+    coulomb: float = 0.0
+    velocity_scale: float = 1e-3
+
+
+@dataclass(frozen=True)
 class Leg:
     """One actuated leg (a ``[[leg]]`` entry).
 
@@ -173,6 +194,8 @@ class Leg:
         PUS: its slider; None for a UPS leg.
     rod : Rod or None
         PUS: its rod; None for a UPS leg.
+    friction : Friction
+        Its actuator's friction; none by default.
     actuator : LegActuator
         Its hydraulic cylinder and valve where they differ from the
         config's ``[actuator]`` table (docs/actuators.md).
@@ -190,6 +213,7 @@ class Leg:
     axis: Vector | None
     slider: Slider | None
     rod: Rod | None
+    friction: Friction = Friction()
     actuator: LegActuator = LegActuator()
 
 

@@ -18,6 +18,7 @@ import numpy as np
 from . import _core
 from .arrays import check_finite, real_array, real_number, thread_count
 from .errors import ConfigError, MotionError, from_status
+from .inertial import InertialParameters, mechanism_with, parameters_of
 from .mechanism import Mechanism
 from .motion import Motion
 from .schema import PAPER_ROBOT
@@ -29,18 +30,22 @@ def _output_descriptions(reactions):
     """The outputs of the core's table (``_core.output_table()``), without or
     with only the reactions: name -> (shape after the sample axis, unit, meaning)."""
     table = {}
-    for name, (axes, unit, meaning, needs, paper_only) in _core.output_table().items():
+    for name, (axes, unit, meaning, needs, robots) in _core.output_table().items():
         if (needs == "reactions") != reactions:
             continue
         shape = "(" + ", ".join(axes) + ("," if len(axes) == 1 else "") + ")"
-        table[name] = (shape, unit, meaning + (" (the paper's robot only)" if paper_only else ""))
+        notes = [f"{robots} only"] if robots else []
+        if needs == "regressor":
+            notes.append("computed only when asked for by name")
+        table[name] = (shape, unit, meaning + "".join(f" ({note})" for note in notes))
     return table
 
 
 OUTPUTS: dict[str, tuple[str, str, str]] = _output_descriptions(reactions=False)
 """What each named output holds: shape after the sample axis, unit, meaning.
 An axis "leg" is the robot's legs in order (n), "coordinate" its coordinates
-(k); "3" is xyz, or a leg's three joints."""
+(k), "parameter" its inertial parameters (p, :attr:`Robot.inertial_parameters`);
+"3" is xyz, or a leg's three joints."""
 
 REACTIONS: dict[str, tuple[str, str, str]] = _output_descriptions(reactions=True)
 """The joint reactions, with ``method="newton_euler"`` only; each is what the
@@ -225,6 +230,46 @@ class Robot:
     def leg_kinds(self) -> tuple[str, ...]:
         """Each leg's kind, "UPS" or "PUS"."""
         return tuple(self._model.leg_kinds)
+
+    @property
+    def has_friction(self) -> bool:
+        """Whether some actuator has friction (a leg's ``friction`` table, the paper's ``[friction]``)."""
+        return bool(self._model.has_friction)
+
+    @property
+    def inertial_parameters(self) -> InertialParameters:
+        """``pi`` of ``force = Y @ pi`` (:meth:`regressor`): each parameter's
+        name and this robot's value, the platform's and the chain's massive
+        bodies' mass properties, the legs' bodies' and their actuators'
+        friction (:mod:`paradyn.inertial`, docs/identification.md)."""
+        return parameters_of(self._model)
+
+    def with_inertial_parameters(self, values) -> Robot:
+        """This robot with the mass properties and friction ``pi = values``
+        (shape (p,), in :attr:`inertial_parameters`' order); the paper's
+        robot becomes the family member it is.
+
+        Raises
+        ------
+        ConfigError
+            For a wrong shape, a value that is not finite, or one the model
+            refuses (a negative mass, an inertia no body has), naming it.
+        """
+        robot = type(self).__new__(type(self))
+        robot._build(mechanism_with(self._model, values))
+        return robot
+
+    def regressor(self, q, qd, qdd, *, threads=None, check=True) -> np.ndarray:
+        """``Y`` of N samples, shape (N, n, p): ``force = Y @ pi`` with ``pi``
+        :attr:`inertial_parameters`' values, the forces linear in them
+        (Gautier and Khalil), from the virtual powers (eq. 16, 20).
+
+        Raises
+        ------
+        MotionError, PoseError, SingularityError
+            As :meth:`evaluate`.
+        """
+        return self.evaluate(q, qd, qdd, threads=threads, outputs=("regressor",), check=check)["regressor"]
 
     @property
     def home(self) -> np.ndarray:
@@ -478,6 +523,9 @@ def _core_mechanism(mechanism: Mechanism):
                 setattr(entry, body, part)
         if leg.slider is not None:
             entry.slider_mass = leg.slider.mass
+        friction = _core.FrictionParameters()
+        set_fields(friction, leg.friction, ("viscous", "coulomb", "velocity_scale"))
+        entry.friction = friction
         legs.append(entry)
     core.legs = legs
     return core

@@ -141,7 +141,7 @@ def run_to_folder(robot, source: MotionSource, out, *, limits: Limits = Limits()
     OSError
         When a file cannot be written.
     """
-    layout = (robot.coordinates, robot.legs, robot.is_paper)
+    layout = (robot.coordinates, robot.legs, robot.is_paper, robot.has_friction)
     monitor = LimitMonitor(limits, robot.legs)
     checked = limits if limits.checked else None
     method = "newton_euler" if reactions else "virtual_powers"

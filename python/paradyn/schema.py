@@ -164,6 +164,15 @@ def _robot(path, symbol, unit, meaning, default=None, *, derived=None, paper=Fal
 GRAVITY = Key("gravity", "number", "m/s²", "acceleration of gravity, along `−z0`", 9.81, flat="gravity",
               symbol="g")
 
+_FRICTION = (
+    Key("leg.friction.viscous", "number", "N s/m", "`Fv`, the actuator's viscous friction: `f = f_bodies + Fv λ̇ + "
+        "Fc sign(λ̇)`; not negative", 0.0),
+    Key("leg.friction.coulomb", "number", "N", "`Fc`, its Coulomb (dry) friction; not negative", 0.0),
+    Key("leg.friction.velocity_scale", "number", "m/s", "`v_s`: forward dynamics and simulation smooth `sign(λ̇)` "
+        "as `tanh(λ̇ / v_s)`; positive", 1e-3, shown_default="1e-3"),
+)
+"""The keys of an actuator's friction (docs/identification.md)."""
+
 PAPER_ROBOT = (
     GRAVITY,
     _robot("geometry.platform_edge", "l", "m",
@@ -204,6 +213,9 @@ PAPER_ROBOT = (
     _robot("platform.inertia", "J4", "kg m²",
            "the platform's inertia tensor about its centre of mass, in platform axes, symmetric",
            derived="thin plate diag(m4 l²/24, m4 l²/24, m4 l²/12)", kind="matrix"),
+    *(dataclasses.replace(key, path=f"friction.{key.name}", flat=f"friction_{key.name}",
+                          meaning=key.meaning + "; each of legs A, B, C")
+      for key in _FRICTION),
 )
 """The paper's robot's parameters, in the order of a report."""
 
@@ -395,6 +407,9 @@ FAMILY = (
     Key("leg.rod.inertia_transverse", "number", "kg m²", "about its centre of mass, across the rod",
         derived="mass rod length² / 12, slender rod"),
     Key("leg.rod.inertia_axial", "number", "kg m²", "about the rod's axis", 0.0),
+    Key("leg.friction", "table", "—", "the actuator's friction, `{ viscous = Fv, coulomb = Fc }`",
+        shown_default="none"),
+    *_FRICTION,
     *LEG_ACTUATOR,
     *FAMILY_TRAJECTORY,
     *LIMITS,

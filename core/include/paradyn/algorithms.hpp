@@ -43,8 +43,9 @@ Status accelerations(const Model& model, Data& data, VectorRef qdd);
 // does not need it.
 void virtual_velocities(const Model& model, Data& data);
 
-// Inverse dynamics by virtual powers, eq. (19)-(21): the actuator forces and
-// their powers p = f * stroke_rate. After accelerations().
+// Inverse dynamics by virtual powers, eq. (19)-(21): the actuator forces,
+// each actuator's friction added (friction.hpp), and their powers
+// p = f * stroke_rate. After accelerations().
 void inverse_dynamics(const Model& model, Data& data);
 
 // The whole pipeline for one sample. Stops at a pose that cannot be

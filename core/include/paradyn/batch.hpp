@@ -18,11 +18,24 @@
 namespace paradyn {
 
 // The axes of an output after the sample axis: the legs (n), the
-// coordinates (k), or 3 (xyz, or a leg's three joints).
-enum class OutputAxis : std::uint8_t { leg, coordinate, three };
+// coordinates (k), 3 (xyz, or a leg's three joints), or the inertial
+// parameters (p, Model::parameter_names).
+enum class OutputAxis : std::uint8_t { leg, coordinate, three, parameter };
 
-// What an output needs computed beyond the inverse model.
-enum class OutputNeeds : std::uint8_t { nothing, diagnostics, reactions, virtual_rates };
+// What an output needs computed beyond the inverse model. The reactions'
+// and the regressor's outputs are computed only when asked for by name.
+enum class OutputNeeds : std::uint8_t { nothing, diagnostics, reactions, virtual_rates, regressor };
+
+// The robots an output exists for.
+enum class OutputFor : std::uint8_t { every_robot, paper_robot, friction };
+
+// The two methods of the inverse dynamics: virtual powers, and Newton-Euler
+// with every joint reaction.
+enum class Method : std::uint8_t { virtual_powers, newton_euler };
+inline constexpr Method kMethods[] = {Method::virtual_powers, Method::newton_euler};
+const char* method_name(Method method);  // "virtual_powers", "newton_euler"
+// The method of a name; throws std::invalid_argument naming the choices.
+Method method_named(const std::string& name);
 
 // One evaluated sample, as an output reads it.
 struct SampleView {
@@ -33,8 +46,8 @@ struct SampleView {
 };
 
 // One named output: its axes, unit and meaning, the stage that computes
-// it, what else it needs, whether it exists for the paper's robot only, and
-// how to write one sample's values in C order.
+// it, what else it needs, the robots it exists for (the paper's, those with
+// friction), and how to write one sample's values in C order.
 struct Output {
   const char* name;
   std::vector<OutputAxis> axes;
@@ -43,24 +56,20 @@ struct Output {
   Stage stage;
   void (*write)(const SampleView&, double*);
   OutputNeeds needs = OutputNeeds::nothing;
-  bool paper_only = false;
+  OutputFor robots = OutputFor::every_robot;
 
   std::vector<std::size_t> shape(const Model& model) const;
   std::size_t size(const Model& model) const;
-  bool available(const Model& model) const { return !paper_only || model.paper().has_value(); }
+  bool available(const Model& model) const;
+  // Computed when no names are asked for: with Newton-Euler, all but the
+  // regressor; else neither it nor the reactions.
+  bool by_default(Method method) const;
 };
 
 // Every output, in the order of results.csv.
 const std::vector<Output>& outputs();
 const Output* find_output(const std::string& name);
 
-// The two methods of the inverse dynamics: virtual powers, and Newton-Euler
-// with every joint reaction.
-enum class Method : std::uint8_t { virtual_powers, newton_euler };
-inline constexpr Method kMethods[] = {Method::virtual_powers, Method::newton_euler};
-const char* method_name(Method method);  // "virtual_powers", "newton_euler"
-// The method of a name; throws std::invalid_argument naming the choices.
-Method method_named(const std::string& name);
 
 // The outputs `names` asks for (null: all of the method's), in table order;
 // throws std::invalid_argument naming one unknown for the method or robot.

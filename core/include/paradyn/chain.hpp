@@ -157,6 +157,25 @@ EIGEN_STRONG_INLINE Vec3 point_acceleration(const Chain<N>& c, int body, const V
   return c.acceleration[body] + c.epsilon[body].cross(r) + omega.cross(omega.cross(r));
 }
 
+// The velocity of a point fixed in body k, and the body's angular
+// velocity, per rate of the first `Joints` joints: column j <= k is
+// u_j x (point - A_j) and u_j for a revolute joint, u_j and 0 for a
+// prismatic one (eq. 11-13 in matrix form).
+template <int Joints, int N>
+void body_jacobian(const Chain<N>& c, int k, const Vec3& point, Eigen::Matrix<double, 3, Joints>& linear,
+                   Eigen::Matrix<double, 3, Joints>& angular) {
+  linear.setZero();
+  angular.setZero();
+  for (int j = 0; j <= k && j < Joints; ++j) {
+    if (c.joint_type[j] == JointType::revolute) {
+      angular.col(j) = c.axis[j];
+      linear.col(j) = c.axis[j].cross(point - c.origin[j]);
+    } else {
+      linear.col(j) = c.axis[j];
+    }
+  }
+}
+
 // F_k0 = m_k (a_Ck - g),  M_k0 = J_k eps_k + omega_k x J_k omega_k + r_Ck x F_k0
 // F_k  = F_k0 + F_{k+1},  M_k = M_k0 + M_{k+1} + r_{k+1,k} x F_{k+1}   eq. (21)
 // then generalized_force_k = u_k . M_k (revolute) or u_k . F_k (prismatic).

@@ -22,8 +22,10 @@ struct ControlGains {
 void validate(const ControlGains& gains);
 
 // tau = M(q) (qdd_ref + Kd (qd_ref - qd) + Kp (q_ref - q)) + h(q, qd),
-// f = J^-T tau, with Kp = w^2, Kd = 2 zeta w: exact linearisation when the
-// controller's model is the plant's.
+// f = J^-T tau + f_friction, with Kp = w^2, Kd = 2 zeta w and f_friction
+// the model's actuator friction at the measured stroke rates as forward
+// dynamics smooths it: exact linearisation when the controller's model is
+// the plant's.
 class ComputedTorque {
  public:
   ComputedTorque(const Model& model, const ControlGains& gains);

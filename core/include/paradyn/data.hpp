@@ -54,6 +54,7 @@ struct Data {
 
   // positions() -- eq. (6)-(10)
   PassiveChain chain;                           // k bodies; the last carries the platform
+  std::array<Mat3, kMaxCoordinates> chain_rotation;  // each chain body's axes (base axes at home) in base axes
   Mat3 platform_rotation = Mat3::Identity();    // R (the paper's a^T)
   Vec3 platform_position = Vec3::Zero();        // G
   std::array<LegChain, kMaxLegs> leg;
@@ -90,7 +91,8 @@ struct Data {
 
   // inverse_dynamics() -- eq. (19)-(21)
   VecX generalized_force;  // the inertia and weight forces in the coordinates: M(q) qdd + h(q, qd)
-  VecX force;              // actuator forces, along +n (UPS) or +slider axis (PUS)
+  VecX force;              // actuator forces, along +n (UPS) or +slider axis (PUS), friction included
+  VecX friction;           // its friction's share (friction.hpp)
   VecX power;              // p = f * stroke_rate
 
   // mass_matrix(), bias_force() -- the equations of motion in q (dynamics.hpp)

@@ -8,6 +8,7 @@
 #include <array>
 #include <variant>
 
+#include "paradyn/inertial.hpp"
 #include "paradyn/types.hpp"
 
 namespace paradyn {
@@ -64,6 +65,23 @@ struct LegLayout {
   // Whether body m's reference point is body m - 1's whatever the pose
   // (chain.hpp skips the lever arm between them).
   std::array<bool, kLegBodies> at_previous_origin{};
+};
+
+// A leg's body in the regressor's parameters (inertial.hpp), as its kind
+// declares it: axisymmetric about the leg's axis or a point mass, with its
+// properties about its reference point, com measured along direction * n.
+struct LegInertialBody {
+  const char* name = "";
+  InertialKind kind = InertialKind::axial;
+  int body = 0;  // in the leg's chain
+  ReferencePoint reference = ReferencePoint::origin;
+  double direction = 1.0;
+  AxialBody properties;  // com from the reference point
+};
+
+struct LegInertialBodies {
+  std::array<LegInertialBody, kLegBodies> body{};
+  int count = 0;
 };
 
 }  // namespace paradyn

@@ -40,6 +40,16 @@ struct AxialBodyParameters {
   std::optional<double> length;              // cylinder, piston: default the closed length
 };
 
+// An actuator's friction (docs/identification.md): the actuator force is the
+// bodies' plus viscous * rate + coulomb * sign(rate), sign(0) = 0; forward
+// dynamics smooths sign(rate) as tanh(rate / velocity_scale). Units of a
+// prismatic actuator: N s/m, N, m/s.
+struct FrictionParameters {
+  double viscous = 0.0;
+  double coulomb = 0.0;
+  double velocity_scale = 1e-3;
+};
+
 // The kinds of leg; each has its kernels in core/src/legs/ (legs.hpp).
 enum class LegKind { ups, pus };
 inline constexpr LegKind kLegKinds[] = {LegKind::ups, LegKind::pus};
@@ -57,6 +67,7 @@ struct LegParameters {
   AxialBodyParameters piston;    // UPS: com from the ball joint back along the leg
   double slider_mass = 0.0;      // PUS
   AxialBodyParameters rod;       // PUS: com from the Hooke centre along the rod
+  FrictionParameters friction;   // of its actuator
 };
 
 struct PlatformParameters {

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "paradyn/legs.hpp"
 #include "paradyn/mechanism.hpp"
@@ -47,6 +48,7 @@ struct Leg {
   Vec3 home_axis = Vec3::UnitZ();
   double home_elevation = 0.0;  // beta, in (0, pi)
   double cos_beta = 0.0, sin_beta = 1.0;
+  FrictionParameters friction;  // of its actuator, checked
 };
 
 // Throws std::invalid_argument unless `value` can be the singularity measure
@@ -87,6 +89,17 @@ class Model {
   const VecX& column_scale() const { return column_scale_; }
   double singularity_condition() const { return singularity_condition_; }
 
+  // Whether some actuator has friction (FrictionParameters).
+  bool has_friction() const { return has_friction_; }
+
+  // The parameters the actuator forces are linear in (inertial.hpp): their
+  // groups in order, a name for each ("leg.A.piston.mc") and their values
+  // pi, the config's; Y pi is the force (regressor.hpp).
+  const std::vector<InertialGroup>& inertial_groups() const { return inertial_groups_; }
+  const std::vector<std::string>& parameter_names() const { return parameter_names_; }
+  const Eigen::VectorXd& inertial_parameters() const { return inertial_parameters_; }
+  int parameter_count() const { return static_cast<int>(parameter_names_.size()); }
+
   // As given, and for the paper's robot its own parameters.
   const Mechanism& mechanism() const { return mechanism_; }
   const std::optional<PaperRobot>& paper() const { return paper_; }
@@ -107,6 +120,12 @@ class Model {
   double characteristic_length_ = 1.0;
   VecX column_scale_;
   double singularity_condition_ = 1e8;
+  bool has_friction_ = false;
+  std::vector<InertialGroup> inertial_groups_;
+  std::vector<std::string> parameter_names_;
+  Eigen::VectorXd inertial_parameters_;
+
+  void add_group(InertialGroup group, const std::vector<double>& values);
 };
 
 }  // namespace paradyn

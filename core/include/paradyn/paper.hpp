@@ -40,6 +40,8 @@ struct Parameters {
   Vec3 platform_com = Vec3::Zero();      // c4 from G, platform axes
   std::optional<Mat3> platform_inertia;  // about the centre of mass, platform axes
 
+  FrictionParameters friction;  // of each active leg's actuator: friction.viscous...
+
   double singularity_condition = 1e8;  // limits.singularity_condition
 };
 

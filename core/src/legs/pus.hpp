@@ -87,6 +87,14 @@ inline void place_bodies(const PusLeg& pus, const Leg& leg, const Vec3& hooke_ce
   axial_inertia(pus.rod, n, c.inertia[2]);
 }
 
+// The regressor's bodies: the slider, which only translates, and the rod
+// about the Hooke centre.
+inline LegInertialBodies inertial_bodies(const PusLeg& pus) {
+  return {{{{"slider", InertialKind::point_mass, 0, ReferencePoint::origin, 1.0, {pus.slider_mass, 0.0, 0.0, 0.0}},
+            {"rod", InertialKind::axial, 2, ReferencePoint::origin, 1.0, pus.rod}}},
+          2};
+}
+
 // The eq. (14) matrix with its revolute columns over the rod's length.
 inline double leg_condition(const PusLeg& pus, const Data& data, int i) {
   const Vec3 scale(1.0, 1.0 / pus.rod_length, 1.0 / pus.rod_length);  // the slider, the cross, the rod

@@ -81,6 +81,16 @@ inline void place_bodies(const UpsLeg& ups, const Leg& leg, const Vec3& hooke_ce
   axial_inertia(ups.piston, n, c.inertia[2]);
 }
 
+// The regressor's bodies: the cylinder about the base, the piston about the
+// ball joint (its com measured back along the leg, as the config does).
+inline LegInertialBodies inertial_bodies(const UpsLeg& ups) {
+  AxialBody piston = ups.piston;
+  piston.com = ups.piston_length - ups.piston.com;
+  return {{{{"cylinder", InertialKind::axial, 1, ReferencePoint::origin, 1.0, ups.cylinder},
+            {"piston", InertialKind::axial, 2, ReferencePoint::ball_joint, -1.0, piston}}},
+          2};
+}
+
 // The singularity measure of the leg's eq. (14) matrix [u x n, w x n, n],
 // whose singular values are (sin psi, 1, 1).
 inline double leg_condition(const UpsLeg&, const Data& data, int i) {

@@ -53,14 +53,15 @@ from .. import schema
 from ..actuator import SIZE_IT, Actuator, LegActuator
 from ..errors import ConfigError
 from ..limits import Limits
-from ..mechanism import ChainJoint, Leg, Mechanism, Platform, Rod, Slider, Tube
+from ..mechanism import ChainJoint, Friction, Leg, Mechanism, Platform, Rod, Slider, Tube
 from ..robot import Robot
 from .toml_values import InvalidValue, checked_number, checked_table, describe, unknown_key
 
 _LIMIT_KEYS = schema.keys_in(schema.LIMITS, "limits")
 _TOP_LEVEL = ("gravity", *schema.tables_of(schema.PAPER), "chain", "leg")
 _FAMILY_TOP_LEVEL = ("gravity", *(table for table in schema.tables_of(schema.FAMILY) if "." not in table))
-_INLINE_TABLES = {"cylinder": Tube, "piston": Tube, "slider": Slider, "rod": Rod, "actuator": LegActuator}
+_INLINE_TABLES = {"cylinder": Tube, "piston": Tube, "slider": Slider, "rod": Rod, "friction": Friction,
+                  "actuator": LegActuator}
 _ENTRY_NOUNS = {"chain": "joint", "leg": "leg"}  # what an entry of each array is
 
 

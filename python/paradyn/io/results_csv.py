@@ -22,6 +22,9 @@ then for X in A, B, C:
 ``power_X``                                 W                  actuator power ``p32``
 ==========================================  =================  =======================
 
+When the config sets an actuator's friction, ``friction_X`` (N), its share
+of ``force_X``, follows ``force_X``.
+
 Numbers are written as the shortest text that reads back to the same double
 (C++ ``std::to_chars``), so a file read back holds exactly the values
 computed. ``paradyn run`` adds the column ``jacobian_cond`` (the Jacobian's
@@ -39,17 +42,19 @@ from .atomic import atomic_write
 from .csv_table import parse_cell, read_csv_table
 
 _PER_LEG = ("stroke", "stroke_rate", "stroke_accel", "phi10", "phi21", "force", "power")
+_PER_LEG_WITH_FRICTION = ("stroke", "stroke_rate", "stroke_accel", "phi10", "phi21", "force", "friction", "power")
 _LEG_REACTIONS = ("ball_force", "prismatic_force", "prismatic_moment", "hooke_force", "hooke_moment")
 _PAPER_CHAIN_REACTIONS = ("passive_prismatic_force", "passive_prismatic_moment",
                           "platform_hooke_force", "platform_hooke_moment")
 _CHAIN_REACTIONS = ("chain_force", "chain_moment")
 
 
-def result_sources(coordinates, legs, paper):
+def result_sources(coordinates, legs, paper, friction=False):
     """The columns of a results file, each as (column, key in Results, index
     after the sample axis or None): ``t``, each coordinate, ``NAME_dot``,
     ``NAME_ddot``, the paper's ``lambda_D``, then for each leg X
-    ``stroke_X, stroke_rate_X, stroke_accel_X, phi10_X, phi21_X, force_X, power_X``.
+    ``stroke_X, stroke_rate_X, stroke_accel_X, phi10_X, phi21_X, force_X``,
+    with friction ``friction_X``, and ``power_X``.
 
     Parameters
     ----------
@@ -57,14 +62,18 @@ def result_sources(coordinates, legs, paper):
         The robot's coordinates and legs, in order.
     paper : bool
         Whether it is the paper's robot (which has ``lambda_D``).
+    friction : bool
+        Whether its actuators have friction (``Robot.has_friction``): the
+        share of it in ``force_X`` is then ``friction_X``.
     """
+    per_leg = _PER_LEG_WITH_FRICTION if friction else _PER_LEG
     return (
         ("t", "t", None),
         *((name, "q", j) for j, name in enumerate(coordinates)),
         *((f"{name}_dot", "qd", j) for j, name in enumerate(coordinates)),
         *((f"{name}_ddot", "qdd", j) for j, name in enumerate(coordinates)),
         *((("lambda_D", "lambda_D", None),) if paper else ()),
-        *((f"{key}_{leg}", key, i) for i, leg in enumerate(legs) for key in _PER_LEG),
+        *((f"{key}_{leg}", key, i) for i, leg in enumerate(legs) for key in per_leg),
     )
 
 
@@ -170,7 +179,7 @@ def run_files(folder, layout, extra=(), reactions=False):
     ----------
     folder : pathlib.Path
     layout : tuple
-        ``(coordinates, legs, paper)`` of the robot, as :func:`result_sources` takes them.
+        ``(coordinates, legs, paper, friction)`` of the robot, as :func:`result_sources` takes them.
     extra : sequence of str
         Per-sample scalars to add to ``results.csv`` (``jacobian_cond``...).
     reactions : bool
@@ -182,7 +191,7 @@ def run_files(folder, layout, extra=(), reactions=False):
     """
     tables = [("results.csv", result_sources(*layout), tuple(extra))]
     if reactions:
-        tables.append(("reactions.csv", reaction_sources(*layout), ()))
+        tables.append(("reactions.csv", reaction_sources(*layout[:3]), ()))
     with contextlib.ExitStack() as stack:
         files = []
         for name, sources, columns in tables:

@@ -91,7 +91,8 @@ def report_html(robot, config, results, reactions, *, title):
         run_pngs = {path.name: path.read_bytes() for path in plots.save_plots(results, folder)}
         reactions_png = plots.save_reactions_plot(reactions, folder).read_bytes()
         write_results_csv(folder / "results.csv", results,
-                          result_sources(robot.coordinates, robot.legs, robot.is_paper), ("jacobian_cond",))
+                          result_sources(robot.coordinates, robot.legs, robot.is_paper, robot.has_friction),
+                          ("jacobian_cond",))
         csv_bytes = (folder / "results.csv").read_bytes()
 
     if robot.is_paper:
@@ -221,7 +222,11 @@ def slice_axes(robot, results, points=SLICE_POINTS):
 
 
 def _power_residual(results):
-    return results["mechanical_power"] - results["power"].sum(axis=1)
+    """The bodies' power less the actuators', the friction's taken out."""
+    power = results["power"]
+    if "friction" in results:
+        power = power - results["friction"] * results["stroke_rate"]
+    return results["mechanical_power"] - power.sum(axis=1)
 
 
 def _methods_difference(results, reactions):
