@@ -88,7 +88,19 @@ def test_control_loop_tracks_and_a_wrong_payload_costs(tmp_path):
     assert python[0] < 1e-2
 
 
-@pytest.mark.parametrize("name", ["design_study.py", "feed_forward.py", "control_loop.py"])
+def test_identification_rehearsal_finds_the_machine(tmp_path):
+    """The machine as built identified in MuJoCo: on the paper's motion the
+    identified model's forces within 1 % RMS of the machine's, the config's
+    off by more than 10 % (docs/identification.md shows the run)."""
+    out = run(EXAMPLES / "identification_rehearsal.py", "rehearsal", cwd=tmp_path)
+    shown = r"^\s+(config|identified)\s.*\(([\d.]+) % of the machine's RMS force\)$"
+    errors = dict(re.findall(shown, out, re.MULTILINE))
+    assert float(errors["identified"]) < 1.0 and float(errors["config"]) > 10.0, out
+    assert (tmp_path / "rehearsal" / "identified.toml").exists()
+
+
+@pytest.mark.parametrize("name", ["design_study.py", "feed_forward.py", "control_loop.py",
+                                  "identification_rehearsal.py"])
 def test_examples_say_how_to_run_them(name):
     assert f"python examples/{name}" in (EXAMPLES / name).read_text(encoding="utf-8")
 

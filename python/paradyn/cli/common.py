@@ -37,6 +37,8 @@ examples:
   paradyn simulate --payload 1.3       computed torque and stroke PD, wrong payload
   paradyn export-mjcf --out robot.xml  the robot as a MuJoCo model
   paradyn size robot.toml              cylinders, valves, pump, natural frequencies
+  paradyn excite --duration 20         an exciting motion for identification
+  paradyn identify robot.toml run.csv  masses and friction from a measured run
   paradyn study study.toml             a design study: sweep or optimise on a Dask cluster
 """
 

@@ -15,7 +15,8 @@ the passive chain and each leg as a tree of bodies, with paradyn's masses
 and inertias, each ball joint closed by an equality constraint (connect),
 and one motor per leg, named after it, on its actuated prismatic joint
 (gear 1, unlimited): its control is the leg's actuator force in N, as
-paradyn computes it. The chain's joints are named by the coordinates, with
+paradyn computes it; a leg's friction is its joint's damping (viscous) and
+frictionloss (Coulomb). The chain's joints are named by the coordinates, with
 qpos = q - home: every joint's zero is the home pose. Options: gravity, RK4,
 a time step of 0.1 ms, no contacts.
 """

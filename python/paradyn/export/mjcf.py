@@ -23,7 +23,12 @@ at its ball joints:
   right.
 - Each actuator: a ``motor`` named after its leg, gear 1, on the leg's
   prismatic joint (the piston's slide, the slider), with an unlimited control
-  range: its control is paradyn's actuator force ``f`` (N).
+  range: its control is paradyn's actuator force ``f`` (N). A leg's friction
+  is its joint's: ``damping`` its viscous coefficient, ``frictionloss`` its
+  Coulomb force (MuJoCo's dry friction, a constraint: the force opposing
+  the motion, up to ``Fc`` when the joint is at rest, where paradyn's
+  simulator smooths ``sign``), as stiff as the loop closures (below):
+  MuJoCo's default softness would smooth it over 0.1 m/s.
 
 Every body's frame has its origin at the body's reference point and, at
 home, the base axes; its mass, centre of mass and full inertia tensor are
@@ -233,13 +238,14 @@ def mjcf(robot, *, title="paradyn") -> str:
     ET.SubElement(default, "site", size=_number(radius / 2))
     ET.SubElement(default, "equality", solref=_numbers(SOLREF), solimp=_numbers(SOLIMP))
 
-    elements, origins = {None: ET.SubElement(root, "worldbody")}, {None: np.zeros(3)}
+    elements, origins, joints = {None: ET.SubElement(root, "worldbody")}, {None: np.zeros(3)}, {}
     for body in bodies:
         element = ET.SubElement(elements[body.parent], "body", name=body.name,
                                 pos=_numbers(body.origin - origins[body.parent]))
         moving = body.joint is not None
         if moving:
-            ET.SubElement(element, "joint", name=body.name, type=body.joint, axis=_numbers(body.axis))
+            joints[body.name] = ET.SubElement(element, "joint", name=body.name, type=body.joint,
+                                              axis=_numbers(body.axis))
         ET.SubElement(element, "inertial", _inertial(body, mass if moving else 0.0, moment if moving else 0.0))
         for start, end in body.shape:
             if np.linalg.norm(end - start) > radius:
@@ -257,5 +263,12 @@ def mjcf(robot, *, title="paradyn") -> str:
         layout = robot.model.leg(i)
         actuated = f"{leg}_{layout.bodies[layout.actuated][0]}"  # the body its actuated joint moves
         ET.SubElement(actuator, "motor", name=leg, joint=actuated, gear="1", ctrllimited="false")
+        friction = layout.friction
+        if friction.viscous > 0.0:
+            joints[actuated].set("damping", _number(friction.viscous))
+        if friction.coulomb > 0.0:
+            joints[actuated].set("frictionloss", _number(friction.coulomb))
+            joints[actuated].set("solreffriction", _numbers(SOLREF))
+            joints[actuated].set("solimpfriction", _numbers(SOLIMP))
     ET.indent(root)
     return ET.tostring(root, encoding="unicode") + "\n"

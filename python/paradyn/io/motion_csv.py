@@ -160,3 +160,17 @@ def _columns(header, where, coordinates, derivatives):
             f" all of {', '.join(derivatives)})"
         )
     return {name: names.index(name) for name in names}
+
+
+def write_motion_csv(path, motion):
+    """Write `motion` as the CSV file :func:`read_motion_csv` reads: ``t``,
+    the coordinates, ``NAME_dot`` and ``NAME_ddot`` (SI units, the shortest
+    text of each double), whole or not at all."""
+    from .atomic import atomic_write
+    from .results_csv import format_rows
+
+    names = [*motion.names, *(f"{n}_dot" for n in motion.names), *(f"{n}_ddot" for n in motion.names)]
+    table = np.hstack((motion.t[:, None], motion.q, motion.qd, motion.qdd))
+    with atomic_write(path, "wb") as file:
+        file.write((",".join(["t", *names]) + "\n").encode())
+        file.write(format_rows(table))

@@ -1,0 +1,34 @@
+"""The robot as built: its dynamics identified from measurements
+(docs/identification.md).
+
+- :func:`base_parameters`: which combinations of the inertial and friction
+  parameters (:attr:`paradyn.Robot.inertial_parameters`) the forces
+  determine (Gautier 1990);
+- :func:`excitation`: a periodic motion that determines them well (Swevers
+  et al. 1997);
+- :func:`identify`: from a measured run to the parameters, with their
+  standard deviations, and a physically consistent robot that has them;
+- :func:`measured_run`: a rehearsal, the robot as built run in MuJoCo and
+  measured.
+"""
+
+from .base import BaseParameters, base_parameters, state_samples
+from .estimate import Identification, identify
+from .excitation import Excitation, excitation
+from .measurements import Measurements, filtered, read_measurements, write_measurements
+from .rehearsal import measured_run
+
+__all__ = [
+    "BaseParameters",
+    "Excitation",
+    "Identification",
+    "Measurements",
+    "base_parameters",
+    "excitation",
+    "filtered",
+    "identify",
+    "measured_run",
+    "read_measurements",
+    "state_samples",
+    "write_measurements",
+]
