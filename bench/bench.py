@@ -408,6 +408,37 @@ print(json.dumps([peak - before, arrays / 2**20]))
     return json.loads(out.splitlines()[-1])
 
 
+def identification_s(robot, seconds=20.0, rate=1000.0, seed=20261224):
+    """(base QR, filtering and identification, regressor per sample) times in s, s, ns (docstring)."""
+    from paradyn.identify import base_parameters, filtered, identify
+    from paradyn.identify.excitation import series
+
+    rng = np.random.default_rng(seed)
+    names, values = robot.inertial_parameters
+    values = values.copy()
+    for i, name in enumerate(names):
+        if name.endswith(".friction.viscous") or name.endswith(".friction.coulomb"):
+            values[i] = 50.0
+    real = robot.with_inertial_parameters(values)
+    k = len(robot.coordinates)
+    span = np.where(np.array(robot.joint_types) == "revolute", 0.02, 0.005 * robot.model.characteristic_length)
+    t = np.arange(0.0, seconds, 1.0 / rate)
+    sine, cosine = (rng.uniform(-1.0, 1.0, (k, 5)) * span[:, None] for _ in range(2))
+    q, qd, qdd = series(t, sine, cosine, 2.0, robot.home)
+    force = real.evaluate(q, qd, qdd, outputs=("force",)).force + rng.normal(0.0, 1.0, (len(t), k))
+    start = time.perf_counter()
+    base = base_parameters(robot)
+    middle = time.perf_counter()
+    identify(robot, filtered(t, q, force), base)
+    end = time.perf_counter()
+    repeats = []
+    for _ in range(3):
+        begin = time.perf_counter()
+        robot.regressor(q, qd, qdd)
+        repeats.append(time.perf_counter() - begin)
+    return middle - start, end - middle, 1e9 * min(repeats) / len(t)
+
+
 def cpu_model():
     try:
         for line in subprocess.run(["lscpu"], capture_output=True, text=True).stdout.splitlines():
@@ -495,6 +526,11 @@ def main():
     two = batch_ns(robot, sizes["1e6"], repeats["1e6"], threads=2, outputs=ACTUATOR_OUTPUTS)
     result.update(py_batch_ns_1e6_threads_1=one, py_batch_ns_1e6_threads_2=two, threads_speedup_2=one / two)
 
+    for label, member in (("paper", robot), ("stewart", stewart)):
+        qr, estimation, regressor = identification_s(member, 2.0 if quick else 20.0)
+        result[f"base_parameters_{label}_s"], result[f"identification_{label}_s"] = qr, estimation
+        result["py_regressor_ns" if label == "paper" else "py_regressor_stewart_ns"] = regressor
+
     rows = [
         ("C++ pipeline (evaluate), -march=native", result.get("cpp_pipeline_ns"), "ns/sample", "<= 500"),
         ("C++ pipeline, default flags", result.get("cpp_portable_pipeline_ns"), "ns/sample", ""),
@@ -550,6 +586,15 @@ def main():
             ("  peak less results", p - a, "MB", "small"),
         ]
     rows.append((f"Threads 1 / 2 at N = {sizes['1e6']:,}", result["threads_speedup_2"], "x", ""))
+    run_length = "2 s" if quick else "20 s"
+    rows += [
+        ("Python Robot.regressor, paper", result["py_regressor_ns"], "ns/sample", ""),
+        ("  Gough-Stewart", result["py_regressor_stewart_ns"], "ns/sample", ""),
+        ("Base parameters (QR of 300 states), paper", result["base_parameters_paper_s"], "s", ""),
+        ("  Gough-Stewart", result["base_parameters_stewart_s"], "s", ""),
+        (f"Identification of {run_length} at 1 kHz, paper", result["identification_paper_s"], "s", ""),
+        ("  Gough-Stewart", result["identification_stewart_s"], "s", ""),
+    ]
     print(f"paradyn benchmarks on {result['cpu']}, {result['nproc']} cores, core build {result['core_build']}"
           + (" (--quick)" if quick else ""))
     print(f"{'':50s} {'value':>12s}  {'unit':10s} target")

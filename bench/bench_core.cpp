@@ -314,6 +314,8 @@ std::string bench_member(const Model& model, size_t n, int passes, const std::st
   const double t_acc = alone(vel, [&](Data& d, size_t i) { accelerations(model, d, s.qdd[i]); });
   const double t_virt = alone(acc, [&](Data& d, size_t) { virtual_velocities(model, d); });
   const double t_dyn = alone(virt, [&](Data& d, size_t) { inverse_dynamics(model, d); });
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> y(model.legs(), model.parameter_count());
+  const double t_regressor = alone(virt, [&](Data& d, size_t) { regressor(model, d, y); });
   const double t_newton = alone(all, [&](Data& d, size_t i) { newton_euler(model, d, reactions[i % kBlock]); });
   const double t_diag = alone(all, [&](Data& d, size_t i) { diagnostics(model, d, diagnosed[i % kBlock]); });
   // The equations of motion under each sample's own forces: forward
@@ -334,10 +336,11 @@ std::string bench_member(const Model& model, size_t n, int passes, const std::st
                 "\"%spipeline_ns\": %.1f, \"%spipeline_p99_ns\": %.1f, \"%spositions_ns\": %.1f, "
                 "\"%svelocities_ns\": %.1f, \"%saccelerations_ns\": %.1f, \"%svirtual_velocities_ns\": %.1f, "
                 "\"%sinverse_dynamics_ns\": %.1f, \"%snewton_euler_ns\": %.1f, \"%sdiagnostics_ns\": %.1f, "
-                "\"%sforward_dynamics_ns\": %.1f, \"%srk4_step_ns\": %.1f",
+                "\"%sforward_dynamics_ns\": %.1f, \"%srk4_step_ns\": %.1f, \"%sregressor_ns\": %.1f",
                 prefix.c_str(), t_pipeline, prefix.c_str(), t_p99, prefix.c_str(), t_pos, prefix.c_str(), t_vel,
                 prefix.c_str(), t_acc, prefix.c_str(), t_virt, prefix.c_str(), t_dyn, prefix.c_str(), t_newton,
-                prefix.c_str(), t_diag, prefix.c_str(), t_forward, prefix.c_str(), t_rk4);
+                prefix.c_str(), t_diag, prefix.c_str(), t_forward, prefix.c_str(), t_rk4, prefix.c_str(),
+                t_regressor);
   return text;
 }
 
