@@ -410,6 +410,8 @@ print(json.dumps([peak - before, arrays / 2**20]))
 
 def identification_s(robot, seconds=20.0, rate=1000.0, seed=20261224):
     """(base QR, filtering and identification, regressor per sample) times in s, s, ns (docstring)."""
+    import scipy.signal  # noqa: F401  (imported by filtered on its first call: not timed)
+
     from paradyn.identify import base_parameters, filtered, identify
     from paradyn.identify.excitation import series
 
