@@ -130,7 +130,7 @@ def identify(robot, measurements, base=None) -> Identification:
     information = np.linalg.qr(weighted, mode="r") / scale  # |information @ d| = the misfit of d in sigmas
     covariance = np.linalg.pinv(weighted.T @ weighted)
     sigma = scale * np.sqrt(np.clip(np.diag(covariance), 0.0, None))
-    names, config = robot.inertial_parameters
+    config = robot.inertial_parameters.values
     standard = consistent_parameters(robot, base, values, information, config, force, m)
     return Identification(base, values, sigma, base.combination @ config, np.array(config), standard, noise,
                           m.t[m.kept], force, y @ config, y @ standard)

@@ -155,19 +155,20 @@ def excitation(robot, duration, *, period=None, harmonics=5, rate=200.0, limits=
         cosine = np.concatenate((-(free[1] @ order**2)[:, None], free[1]), axis=1)
         return sine, cosine
 
-    def violation(sine, cosine):
-        motion = series(check_t, sine, cosine, period, robot.home)
+    def violation(sine, cosine, times=check_t):
+        motion = series(times, sine, cosine, period, robot.home)
         try:
             res = robot.evaluate(*motion, outputs=tuple(bounds), check=False, threads=1)
         except ParadynError:
             return math.inf
         excess = 0.0
-        for name, (bound, _) in bounds.items():
-            value = np.abs(res[name]) if name in _SIGNED else res[name]
+        for name, bound in bounds.items():
             if name == "stroke":
                 low, high = bound
-                excess += float(np.sum(np.maximum(low - res[name], 0.0) ** 2 + np.maximum(res[name] - high, 0.0) ** 2))
+                below, above = np.maximum(low - res[name], 0.0), np.maximum(res[name] - high, 0.0)
+                excess += float(np.sum(below**2 + above**2))
                 continue
+            value = np.abs(res[name]) if name in _SIGNED else res[name]
             value = np.where(np.isfinite(value), value, 1e6 * bound)
             excess += float(np.sum(np.maximum(value / bound - 1.0, 0.0) ** 2))
         return excess
@@ -199,12 +200,15 @@ def excitation(robot, duration, *, period=None, harmonics=5, rate=200.0, limits=
         value = math.inf if x is None else objective(x)
         if value < best:
             best, best_x = value, x
+    t = np.arange(0.0, periods * period + 0.5 / rate, 1.0 / rate)
+    # Every sample of the motion written keeps the bounds, not only the design's.
+    one_period = t[t < period]
+    best_x = None if best_x is None else _feasible(best_x, lambda x: violation(*unpack(x), times=one_period))
     if best_x is None:
         raise ParadynError("no excitation found that keeps the limits: widen them or lower the speed bounds")
     sine, cosine = unpack(best_x)
-    t = np.arange(0.0, periods * period + 0.5 / rate, 1.0 / rate)
     motion = motion_from_arrays(t, *series(t, sine, cosine, period, robot.home), names=robot.coordinates)
-    return Excitation(motion, period, sine, cosine, float(math.exp(min(best, 50.0))), base)
+    return Excitation(motion, period, sine, cosine, float(math.exp(min(objective(best_x), 50.0))), base)
 
 
 def _feasible(x, violation, shrink=0.9, tries=60):
@@ -239,22 +243,22 @@ def _condition(w):
 
 
 def _bounds(limits, condition_max, tilt_max, stroke_rate_max, stroke_accel_max):
-    """output name -> (bound, what): the quantities every sample keeps."""
-    bounds = {"jacobian_cond": (condition_max, "singularity measure"), "leg_cond": (condition_max, ""),
-              "hooke_angle": (tilt_max, ""), "platform_tilt": (tilt_max, "")}
+    """output name -> its bound (for the stroke, (low, high)): what every sample keeps."""
+    bounds = {"jacobian_cond": condition_max, "leg_cond": condition_max, "hooke_angle": tilt_max,
+              "platform_tilt": tilt_max}
     if limits is not None:
         if limits.stroke_min is not None or limits.stroke_max is not None:
             low = -math.inf if limits.stroke_min is None else limits.stroke_min
             high = math.inf if limits.stroke_max is None else limits.stroke_max
-            bounds["stroke"] = ((low, high), "stroke")
+            bounds["stroke"] = (low, high)
         for name in ("hooke_angle", "ball_angle", "platform_tilt"):
             bound = getattr(limits, f"{name}_max")
             if bound is not None:
-                bounds[name] = (min(bound, bounds.get(name, (math.inf,))[0]), name)
+                bounds[name] = min(bound, bounds.get(name, math.inf))
         if limits.force_max is not None:
-            bounds["force"] = (limits.force_max, "force")
+            bounds["force"] = limits.force_max
     if stroke_rate_max is not None:
-        bounds["stroke_rate"] = (stroke_rate_max, "stroke rate")
+        bounds["stroke_rate"] = stroke_rate_max
     if stroke_accel_max is not None:
-        bounds["stroke_accel"] = (stroke_accel_max, "stroke acceleration")
+        bounds["stroke_accel"] = stroke_accel_max
     return bounds
