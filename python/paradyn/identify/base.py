@@ -78,6 +78,22 @@ class BaseParameters:
         return y[..., self.independent]
 
 
+def typical_sizes(robot):
+    """A typical size of each standard parameter (:attr:`paradyn.Robot.inertial_parameters`'s
+    order): from the robot's mass M (its bodies', at least 1 kg) and size
+    L (``characteristic_length``), M for a mass, M L for a first moment,
+    M L^2 for an inertia, M g for a Coulomb force and M g per L/s for a
+    viscous coefficient. What scales the regressor's columns into forces
+    comparable with each other."""
+    names, values = robot.inertial_parameters
+    mass = max(float(sum(v for name, v in zip(names, values) if name.endswith(".m"))), 1.0)
+    length = robot.model.characteristic_length
+    force = mass * max(abs(robot.model.gravity), 1.0)
+    sizes = {"m": mass, "mx": mass * length, "my": mass * length, "mz": mass * length, "mc": mass * length,
+             "viscous": force / length, "coulomb": force}
+    return np.array([sizes.get(name.rpartition(".")[2], mass * length * length) for name in names])
+
+
 def state_samples(robot, count=300, seed=0, spread=1.0):
     """`count` random states ``(q, qd, qdd)`` near home that the robot takes
     regularly (singularity measure below 100): revolute coordinates within

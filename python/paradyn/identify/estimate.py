@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import MotionError, ParadynError
-from .base import BaseParameters, base_parameters
+from .base import BaseParameters, base_parameters, typical_sizes
 
 PRIOR_WEIGHT = 1e-3
 """The weight of the distance from the config's values against the base
@@ -53,8 +53,8 @@ INSIDE = 1e-9
 the bound of consistency (a flat one, a massless one) is moved just inside,
 so that the model's checks (with their round-off tolerance) accept it."""
 IDENTIFIABLE = 1e-8
-"""A base parameter whose column of the weighted, unit-scaled regressor has a
-QR diagonal below this fraction of the largest is not identified by the run."""
+"""A base parameter whose column of the regressor, times its typical size,
+has a QR diagonal below this fraction of the largest is not identified by the run."""
 
 
 @dataclass(frozen=True)
@@ -119,7 +119,7 @@ def identify(robot, measurements, base=None) -> Identification:
     force = m.force[m.kept]
     samples, legs = force.shape
     yb = base.regressor(y)  # (N, n, r)
-    _require_identifiable(base, yb.reshape(-1, base.count))
+    _require_identifiable(base, yb.reshape(-1, base.count) * typical_sizes(robot)[base.independent])
     values, residual = _least_squares(yb.reshape(-1, base.count), force.reshape(-1))
     noise = np.sqrt(np.mean(residual.reshape(samples, legs) ** 2, axis=0))
     noise = np.maximum(noise, 1e-12 * max(float(np.abs(force).max()), 1e-300))
@@ -131,7 +131,7 @@ def identify(robot, measurements, base=None) -> Identification:
     covariance = np.linalg.pinv(weighted.T @ weighted)
     sigma = scale * np.sqrt(np.clip(np.diag(covariance), 0.0, None))
     config = robot.inertial_parameters.values
-    standard = consistent_parameters(robot, base, values, information, config, force, m)
+    standard = consistent_parameters(robot, base, values, information, config)
     return Identification(base, values, sigma, base.combination @ config, np.array(config), standard, noise,
                           m.t[m.kept], force, y @ config, y @ standard)
 
@@ -141,17 +141,18 @@ def _least_squares(a, b):
     return solution, b - a @ solution
 
 
-def _require_identifiable(base, yb):
+def _require_identifiable(base, scaled):
+    """Refuse a run whose base regressor, each column times its parameter's
+    typical size (what it can add to the forces), has a pivoted QR diagonal
+    below IDENTIFIABLE of the largest: a column the run leaves at round-off
+    (unit norms would blow round-off up into a column of its own)."""
     import scipy.linalg
 
-    norms = np.linalg.norm(yb, axis=0)
-    if not norms.max() > 0.0:
+    if not np.abs(scaled).max() > 0.0:
         raise MotionError("the run does not move the robot: no parameter is identified")
-    scaled = yb / np.where(norms > 0.0, norms, 1.0)
     _, r, pivots = scipy.linalg.qr(scaled, mode="economic", pivoting=True)
     diagonal = np.abs(np.diag(r))
-    lost = pivots[diagonal <= IDENTIFIABLE * diagonal[0]]
-    lost = sorted(set(lost) | set(np.flatnonzero(norms == 0.0)))
+    lost = sorted(pivots[diagonal <= IDENTIFIABLE * diagonal[0]])
     if lost:
         names = "; ".join(base.describe(b) for b in lost)
         raise MotionError(f"the run leaves {len(lost)} base parameter(s) unidentifiable: {names} "
@@ -200,19 +201,6 @@ def _inside(kind, values):
     return np.array([block[0, 0] for block in blocks])
 
 
-def _scales(robot, names, force, measurements):
-    """Each standard parameter's typical size, from the run: a mass of the
-    largest force over g, the robot's size, the largest stroke rate."""
-    force = max(float(np.abs(force).max()), 1e-9)
-    mass = force / max(abs(robot.model.gravity), 1.0)
-    length = robot.model.characteristic_length
-    rate = force / max(float(np.abs(robot.evaluate(measurements.q, measurements.qd, measurements.qdd,
-                                                   outputs=("stroke_rate",)).stroke_rate).max()), 1e-9)
-    sizes = {"m": mass, "mx": mass * length, "my": mass * length, "mz": mass * length, "mc": mass * length,
-             "viscous": rate, "coulomb": force}
-    return np.array([sizes.get(name.rpartition(".")[2], mass * length * length) for name in names])
-
-
 def _solve(cp, problem):
     """Solve a cvxpy problem with Clarabel, or raise a ParadynError."""
     try:
@@ -223,7 +211,7 @@ def _solve(cp, problem):
         raise ParadynError(f"the physically consistent fit failed: the solver ended {problem.status}")
 
 
-def consistent_parameters(robot, base, values, information, config, force, measurements):
+def consistent_parameters(robot, base, values, information, config):
     """The physically consistent standard parameters nearest the config's
     whose base parameters are `values`, misfits measured by `information`
     (r, r) (module docstring).
@@ -238,7 +226,7 @@ def consistent_parameters(robot, base, values, information, config, force, measu
     except ImportError:
         raise ParadynError('identification needs cvxpy: pip install "paradyn[identify]"') from None
 
-    scale = _scales(robot, robot.inertial_parameters.names, force, measurements)
+    scale = typical_sizes(robot)
     x = cp.Variable(len(config))  # the parameters over their scales
     pi = cp.multiply(scale, x)
     constraints = []

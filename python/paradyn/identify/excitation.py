@@ -29,7 +29,7 @@ import numpy as np
 
 from ..errors import ParadynError
 from ..motion import motion_from_arrays
-from .base import base_parameters
+from .base import base_parameters, typical_sizes
 
 PENALTY = 1e3
 TILT_MAX = 0.35
@@ -73,19 +73,6 @@ def series(t, sine, cosine, period, home):
     qd = (c * w) @ sine.T - (s * w) @ cosine.T
     qdd = -(s * w**2) @ sine.T - (c * w**2) @ cosine.T
     return q, qd, qdd
-
-
-def _typical_sizes(robot, names):
-    """A typical size of each standard parameter: the robot's mass M, its
-    size L, M g as a force and L per second as a rate."""
-    values = robot.inertial_parameters.values
-    masses = [v for name, v in zip(names, values) if name.endswith(".m")]
-    mass = max(float(np.sum(masses)), 1.0)
-    length = robot.model.characteristic_length
-    force = mass * max(abs(robot.model.gravity), 1.0)
-    sizes = {"m": mass, "mx": mass * length, "my": mass * length, "mz": mass * length, "mc": mass * length,
-             "viscous": force / length, "coulomb": force}
-    return np.array([sizes.get(name.rpartition(".")[2], mass * length * length) for name in names])
 
 
 def excitation(robot, duration, *, period=None, harmonics=5, rate=200.0, limits=None, condition_max=10.0,
@@ -138,7 +125,7 @@ def excitation(robot, duration, *, period=None, harmonics=5, rate=200.0, limits=
     periods = max(1, math.ceil(duration / period - 1e-9))
     base = base_parameters(robot) if base is None else base
     k, names = len(robot.coordinates), robot.inertial_parameters.names
-    scale = _typical_sizes(robot, names)[base.independent]
+    scale = typical_sizes(robot)[base.independent]
     revolute = np.array(robot.joint_types) == "revolute"
     span = np.where(revolute, 0.1, 0.03 * robot.model.characteristic_length)
     design_t = np.linspace(0.0, period, 8 * harmonics * 4, endpoint=False)
