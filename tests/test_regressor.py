@@ -200,3 +200,13 @@ def test_friction_dataclass_default_is_none():
     config = paradyn.load_config(EXAMPLES / "hexaglide.toml")
     assert all(leg.friction == Friction() for leg in config.mechanism.legs)
     assert dataclasses.replace(config.mechanism.legs[0], friction=Friction(1.0)).friction.viscous == 1.0
+
+
+def test_zero_friction_leaves_the_papers_results_byte_for_byte(tmp_path):
+    """friction = 0 set explicitly is no friction at all: results.csv is the
+    paper's example's, byte for byte (no column, no term added)."""
+    paper = tmp_path / "paper.toml"
+    paper.write_text("[friction]\nviscous = 0.0\ncoulomb = 0.0\n")
+    cli_main(["run", str(paper), "--out", str(tmp_path / "zero"), "--quiet"])
+    cli_main(["run", "--out", str(tmp_path / "none"), "--quiet"])
+    assert (tmp_path / "zero" / "results.csv").read_bytes() == (tmp_path / "none" / "results.csv").read_bytes()
