@@ -20,6 +20,7 @@ no mass alone, one that only translates no first moment or inertia, and
 
 import csv
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -274,3 +275,12 @@ def test_excite_refuses_bad_options_and_writes_nothing(tmp_path, capsys):
         error = capsys.readouterr().err.strip()
         assert error.startswith("paradyn: error: ") and "\n" not in error
         assert not out.exists() and not out.with_suffix(".png").exists()
+
+
+def test_identify_without_cvxpy_says_how_to_install_it(tmp_path, capsys, monkeypatch):
+    monkeypatch.setitem(sys.modules, "cvxpy", None)  # an import of it fails
+    out = tmp_path / "out"
+    assert main(["identify", str(EXAMPLES / "paper.toml"), str(tmp_path / "data.csv"), "--out", str(out)]) == 2
+    expected = 'paradyn: error: identification needs cvxpy: pip install "paradyn[identify]"'
+    assert capsys.readouterr().err.strip() == expected
+    assert not out.exists()

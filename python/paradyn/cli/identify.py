@@ -4,6 +4,7 @@ forces. Files are written after every computation has succeeded."""
 
 from ..errors import ConfigError, ParadynError
 from ..identify import base_parameters, filtered, identify, read_measurements
+from ..identify.estimate import cvxpy
 from ..io.atomic import atomic_write
 from ..io.config_writer import config_document
 from ..io.parameters_csv import write_parameters_csv
@@ -53,6 +54,7 @@ def identify_command(args) -> int:
     """``paradyn identify``: read, identify, write, print."""
     from ..viz.identification_plots import save_force_plot
 
+    cvxpy()  # before any work: its absence is not the data's fault
     setup = load(args.config)
     robot, what = setup.robot, setup.what
     out = output_folder(args.out)

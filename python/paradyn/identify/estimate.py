@@ -201,6 +201,15 @@ def _inside(kind, values):
     return np.array([block[0, 0] for block in blocks])
 
 
+def cvxpy():
+    """The cvxpy module, or a ParadynError saying how to install it."""
+    try:
+        import cvxpy as cp
+    except ImportError:
+        raise ParadynError('identification needs cvxpy: pip install "paradyn[identify]"') from None
+    return cp
+
+
 def _solve(cp, problem):
     """Solve a cvxpy problem with Clarabel, or raise a ParadynError."""
     try:
@@ -221,11 +230,7 @@ def consistent_parameters(robot, base, values, information, config):
     ParadynError
         When cvxpy is not installed, or its solver fails.
     """
-    try:
-        import cvxpy as cp
-    except ImportError:
-        raise ParadynError('identification needs cvxpy: pip install "paradyn[identify]"') from None
-
+    cp = cvxpy()
     scale = typical_sizes(robot)
     x = cp.Variable(len(config))  # the parameters over their scales
     pi = cp.multiply(scale, x)
