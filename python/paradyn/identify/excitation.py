@@ -13,11 +13,13 @@ each column scaled by a typical size of its parameter (so that the number
 compares forces, not units; each Coulomb friction's ``sign`` of the
 stroke rate smoothed as ``tanh(rate / (0.02 L_c / s))`` so that the
 objective has a gradient), while every sample of the period keeps the
-joint limits, a singularity measure below a bound, and the stroke rate and
-acceleration bounds given: their excess enters the objective as a penalty.
+joint limits, a singularity measure below a bound, the Hooke joints' and
+the platform's tilt below a bound, and the stroke rate and acceleration
+bounds given: their excess enters the objective as a penalty.
 scipy's L-BFGS-B minimises it from a small random motion, restarted
 from a few of them; each minimum is then scaled towards rest at home until
-it keeps every bound exactly (the penalty leaves it a little outside).
+it keeps every bound exactly (the penalty leaves it a little outside), at
+the design's samples and then at every sample of the motion returned.
 """
 
 from __future__ import annotations
@@ -50,7 +52,8 @@ class Excitation:
     sine, cosine : ndarray, shape (k, harmonics)
         ``A_jl``, ``B_jl`` (m or rad).
     condition : float
-        The scaled base regressor's condition number over a period.
+        The scaled base regressor's condition number over a period, at
+        the design's samples, Coulomb's sign smoothed (module docstring).
     base : BaseParameters
         The base parameters it was designed for.
     """
