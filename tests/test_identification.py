@@ -284,3 +284,38 @@ def test_identify_without_cvxpy_says_how_to_install_it(tmp_path, capsys, monkeyp
     expected = 'paradyn: error: identification needs cvxpy: pip install "paradyn[identify]"'
     assert capsys.readouterr().err.strip() == expected
     assert not out.exists()
+
+
+def test_the_consistent_fit_of_what_no_body_has_is_a_real_robot_closer_than_the_config():
+    """Base parameters that no physical robot has (a platform with a negative
+    moment of inertia, a piston whose first moment its mass cannot carry):
+    the fit is a robot whose every pseudo-inertia is positive semi-definite
+    and whose misfit is below the config's, itself a real robot."""
+    from paradyn.identify.estimate import consistent_parameters
+
+    robot = paradyn.Robot.from_config(load_config(EXAMPLES / "paper.toml"))
+    base = base_parameters(robot)
+    names, config = robot.inertial_parameters
+    impossible = np.array(config)
+    impossible[names.index("platform.Izz")] = -1.0
+    impossible[names.index("leg.A.piston.mc")] = 5.0
+    target, information = base.combination @ impossible, np.eye(base.count) / 1e-3
+    found = consistent_parameters(robot, base, target, information, np.array(config))
+
+    def misfit(pi):
+        return float(np.sum((information @ (base.combination @ pi - target)) ** 2))
+
+    assert misfit(found) < 0.9 * misfit(np.array(config))
+    for group, kind, first, count in robot.model.inertial_groups:
+        if kind == "rigid":
+            m, h, (xx, xy, xz, yy, yz, zz) = found[first], found[first + 1:first + 4], found[first + 4:first + 10]
+            inertia = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+            pseudo = np.block([[0.5 * np.trace(inertia) * np.eye(3) - inertia, h[:, None]], [h[None, :], m]])
+        elif kind == "axial":
+            m, mc, transverse, axial = found[first:first + 4]
+            pseudo = np.array([[transverse - axial / 2, mc], [mc, m]])
+            assert axial >= 0.0
+        else:
+            assert (found[first:first + count] >= 0.0).all(), group
+            continue
+        assert np.linalg.eigvalsh(pseudo)[0] >= -1e-12 * np.abs(pseudo).max(), group

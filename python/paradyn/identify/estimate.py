@@ -23,7 +23,8 @@ physically consistent robot that has them.
    thousandth of the distance from the config's values, each parameter
    over a typical size, which settles what the data leave free), then the
    consistent robot nearest the config's whose misfit is at most one more
-   (one standard deviation along any combination): where the forces do not
+   (one standard deviation along any combination; and a millionth of the
+   misfit, the solver's resolution, where no robot comes near the data): where the forces do not
    tell the platform's mass from its slider's, the config's split is kept.
    Both are solved exactly by cvxpy's interior-point solver (Clarabel): it
    finds the global optimum, where a Cholesky parametrisation of each ``J`` with a local
@@ -48,6 +49,10 @@ parameters' misfit in the first fit: it only settles what no data do."""
 MISFIT_ALLOWANCE = 1.0
 """The second fit's room above the first's misfit (in squared standard
 deviations): one, a standard deviation along any one combination."""
+MISFIT_RESOLUTION = 1e-6
+"""Of the first fit's misfit, added to that room: where no robot comes near
+the data (a misfit of millions), one is below what the interior-point
+solver resolves in it."""
 INSIDE = 1e-9
 """Of its trace, added to each pseudo-inertia's diagonal once found: a body on
 the bound of consistency (a flat one, a massless one) is moved just inside,
@@ -247,11 +252,15 @@ def consistent_parameters(robot, base, values, information, config):
     # First the best misfit a consistent robot reaches, then the consistent
     # robot nearest the config's within one more of it (module docstring).
     _solve(cp, cp.Problem(cp.Minimize(misfit + PRIOR_WEIGHT**2 * distance), constraints))
-    best = float(misfit.value)
-    _solve(cp, cp.Problem(cp.Minimize(distance), [*constraints, misfit <= best + MISFIT_ALLOWANCE]))
     if x.value is None:
         raise ParadynError("the physically consistent fit failed: the solver found no point")
-    found = scale * x.value
+    best, first_fit = float(misfit.value), x.value.copy()
+    allowance = MISFIT_ALLOWANCE + MISFIT_RESOLUTION * best
+    try:
+        _solve(cp, cp.Problem(cp.Minimize(distance), [*constraints, misfit <= best + allowance]))
+        found = scale * x.value
+    except ParadynError:  # a feasible set too thin for the solver to resolve: the first fit stands
+        found = scale * first_fit
     for _, kind, first, count in robot.model.inertial_groups:
         found[first:first + count] = _inside(kind, found[first:first + count])
     return found
