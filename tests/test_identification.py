@@ -290,7 +290,9 @@ def test_the_consistent_fit_of_what_no_body_has_is_a_real_robot_closer_than_the_
     """Base parameters that no physical robot has (a platform with a negative
     moment of inertia, a piston whose first moment its mass cannot carry):
     the fit is a robot whose every pseudo-inertia is positive semi-definite
-    and whose misfit is below the config's, itself a real robot."""
+    and whose misfit is well below the config's, itself a real robot: 0.31
+    of it, where fitting without the matrix inequalities and making each
+    body consistent afterwards leaves 0.79."""
     from paradyn.identify.estimate import consistent_parameters
 
     robot = paradyn.Robot.from_config(load_config(EXAMPLES / "paper.toml"))
@@ -305,7 +307,7 @@ def test_the_consistent_fit_of_what_no_body_has_is_a_real_robot_closer_than_the_
     def misfit(pi):
         return float(np.sum((information @ (base.combination @ pi - target)) ** 2))
 
-    assert misfit(found) < 0.9 * misfit(np.array(config))
+    assert misfit(found) < 0.5 * misfit(np.array(config))
     for group, kind, first, count in robot.model.inertial_groups:
         if kind == "rigid":
             m, h, (xx, xy, xz, yy, yz, zz) = found[first], found[first + 1:first + 4], found[first + 4:first + 10]
