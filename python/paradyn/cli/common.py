@@ -137,6 +137,14 @@ def output_folder(text):
     return out
 
 
+def output_file(text, suffix, article="a"):
+    """The file of ``--out``, as a path; a ParadynError unless it ends in `suffix` (".png")."""
+    out = pathlib.Path(text)
+    if out.suffix.lower() != suffix:
+        raise ParadynError(f"--out {out}: expected {article} {suffix} file")
+    return out
+
+
 def make_folder(folder, option):
     """Create `folder` if needed, or raise a ParadynError naming `option`."""
     try:

@@ -1,11 +1,10 @@
 """``paradyn draw``: a 3-D drawing of the robot at one instant, as a PNG file."""
 
-import pathlib
-
 from ..arrays import number_problem
 from ..errors import ParadynError
 from ..viz.drawing import COLOUR_BY, VIEW, save_drawing
-from .common import FORMATTER, add_config_argument, evaluate, finite_number, make_folder, positive_integer, written
+from .common import (FORMATTER, add_config_argument, evaluate, finite_number, make_folder, output_file, positive_integer,
+                     written)
 
 DEFAULT_DRAWING = "robot.png"
 
@@ -46,9 +45,7 @@ def add_view_argument(parser):
 
 def draw_command(args) -> int:
     """``paradyn draw``: the robot at the sample nearest ``--time``, as a PNG file."""
-    out = pathlib.Path(args.out)
-    if out.suffix.lower() != ".png":
-        raise ParadynError(f"--out {out}: expected a .png file")
+    out = output_file(args.out, ".png")
     if number_problem(args.time):
         raise ParadynError(f"--time {args.time}: expected a finite time (s)")
     setup, title, (results,) = evaluate(args.config)

@@ -1,14 +1,11 @@
 """``paradyn excite``: design an exciting motion for identification and
 write it as a motion CSV file, with its plot."""
 
-import pathlib
-
-from ..errors import ParadynError
 from ..identify import excitation
 from ..identify.excitation import TILT_MAX
-from ..io.atomic import atomic_write
 from ..io.motion_csv import write_motion_csv
-from .common import FORMATTER, add_config_argument, load, make_folder, positive_integer, positive_number, written
+from .common import (FORMATTER, add_config_argument, load, make_folder, output_file, positive_integer, positive_number,
+                     written)
 
 DEFAULT_OUT = "excite.csv"
 
@@ -56,17 +53,15 @@ def add_command(commands):
 
 def excite_command(args) -> int:
     """``paradyn excite``: design, then write the CSV file and its plot, each whole or not at all."""
+    from ..viz.figures import write_pngs
     from ..viz.identification_plots import excitation_png
 
-    out = pathlib.Path(args.out)
-    if out.suffix.lower() != ".csv":
-        raise ParadynError(f"--out {out}: expected a .csv file")
+    out = output_file(args.out, ".csv")
     setup = load(args.config)
     limits = setup.config.limits
     design = excitation(setup.robot, args.duration, period=args.period, harmonics=args.harmonics, rate=args.rate,
                         limits=limits, condition_max=args.condition_max, tilt_max=args.tilt_max,
-                        stroke_rate_max=args.stroke_rate_max,
-                        stroke_accel_max=args.stroke_accel_max, seed=args.seed)
+                        stroke_rate_max=args.stroke_rate_max, stroke_accel_max=args.stroke_accel_max, seed=args.seed)
     plot = out.with_suffix(".png")
     units = ["rad" if joint == "revolute" else "m" for joint in setup.robot.joint_types]
     png = excitation_png(design.motion, units, title=f"paradyn excite: {setup.what}")
@@ -74,8 +69,7 @@ def excite_command(args) -> int:
 
     def write():
         write_motion_csv(out, design.motion)
-        with atomic_write(plot, "wb") as file:
-            file.write(png)
+        write_pngs({plot.name: png}, plot.parent)
 
     written(write)
     periods = round((design.motion.t[-1] - design.motion.t[0]) / design.period)

@@ -1,11 +1,9 @@
 """``paradyn export-mjcf``: the robot as a MuJoCo model (MJCF), one XML file."""
 
-import pathlib
-
-from ..errors import ConfigError, ParadynError
+from ..errors import ConfigError
 from ..export.mjcf import mjcf
 from ..io.atomic import atomic_write
-from .common import FORMATTER, add_config_argument, load, make_folder, written
+from .common import FORMATTER, add_config_argument, load, make_folder, output_file, written
 
 DEFAULT_MODEL = "robot.xml"
 
@@ -34,9 +32,7 @@ def add_command(commands):
 
 def export_command(args) -> int:
     """``paradyn export-mjcf``: the MJCF model of the config's robot, written whole or not at all."""
-    out = pathlib.Path(args.out)
-    if out.suffix.lower() != ".xml":
-        raise ParadynError(f"--out {out}: expected an .xml file")
+    out = output_file(args.out, ".xml", "an")
     setup = load(args.config)
     try:
         text = mjcf(setup.robot, title=f"paradyn: {setup.what}")
