@@ -21,6 +21,7 @@ import numpy as np
 from ..errors import MotionError, PoseError
 from ..forward import forward_kinematics
 from ..io.csv_table import parse_cell, read_csv_table
+from ..io.results_csv import write_number_table
 
 FILTER_ORDER = 4
 SPACING_TOLERANCE = 0.01
@@ -195,10 +196,5 @@ def write_measurements(path, legs, t, strokes, forces):
     """Write a run as :func:`read_measurements` reads it: ``t``,
     ``stroke_X``, ``force_X`` for each of `legs` (SI units, the shortest
     text of each double), whole or not at all."""
-    from ..io.atomic import atomic_write
-    from ..io.results_csv import format_rows
-
     names = ["t", *(f"stroke_{leg}" for leg in legs), *(f"force_{leg}" for leg in legs)]
-    with atomic_write(path, "wb") as file:
-        file.write((",".join(names) + "\n").encode())
-        file.write(format_rows(np.column_stack((t, strokes, forces))))
+    write_number_table(path, names, np.column_stack((t, strokes, forces)))

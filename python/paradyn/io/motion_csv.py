@@ -7,6 +7,7 @@ from ..errors import MotionError
 from ..motion import Motion, coordinate_names
 from ..schema import COORDINATES
 from .csv_table import is_number, parse_cell, read_csv_table
+from .results_csv import write_number_table
 
 _SPLINE_DEGREE = 5
 _SPLINE_SAMPLES = _SPLINE_DEGREE + 1  # an interpolating spline of degree k needs k + 1 points
@@ -166,11 +167,5 @@ def write_motion_csv(path, motion):
     """Write `motion` as the CSV file :func:`read_motion_csv` reads: ``t``,
     the coordinates, ``NAME_dot`` and ``NAME_ddot`` (SI units, the shortest
     text of each double), whole or not at all."""
-    from .atomic import atomic_write
-    from .results_csv import format_rows
-
-    names = [*motion.names, *(f"{n}_dot" for n in motion.names), *(f"{n}_ddot" for n in motion.names)]
-    table = np.hstack((motion.t[:, None], motion.q, motion.qd, motion.qdd))
-    with atomic_write(path, "wb") as file:
-        file.write((",".join(["t", *names]) + "\n").encode())
-        file.write(format_rows(table))
+    names = ["t", *motion.names, *(f"{n}_dot" for n in motion.names), *(f"{n}_ddot" for n in motion.names)]
+    write_number_table(path, names, np.hstack((motion.t[:, None], motion.q, motion.qd, motion.qdd)))

@@ -129,6 +129,14 @@ def format_rows(table):
     return _core.format_csv_rows(np.ascontiguousarray(table, dtype=np.float64))
 
 
+def write_number_table(path, names, table):
+    """Write a header of `names` and the float64 `table` (N, len(names)) as
+    CSV (:func:`format_rows`), whole or not at all."""
+    with atomic_write(path, "wb") as file:
+        file.write((",".join(names) + "\n").encode())
+        file.write(format_rows(table))
+
+
 def write_results_csv(path, results, sources=_PAPER_SOURCES, extra=()):
     """Write the scalar results of an evaluation to a CSV file, atomically.
 
@@ -189,9 +197,10 @@ def run_files(folder, layout, extra=(), reactions=False):
     OSError
         If a file cannot be written.
     """
-    tables = [("results.csv", result_sources(*layout), tuple(extra))]
+    coordinates, legs, paper, friction = layout
+    tables = [("results.csv", result_sources(coordinates, legs, paper, friction), tuple(extra))]
     if reactions:
-        tables.append(("reactions.csv", reaction_sources(*layout[:3]), ()))
+        tables.append(("reactions.csv", reaction_sources(coordinates, legs, paper), ()))
     with contextlib.ExitStack() as stack:
         files = []
         for name, sources, columns in tables:
