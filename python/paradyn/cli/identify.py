@@ -52,7 +52,8 @@ def add_command(commands):
 
 def identify_command(args) -> int:
     """``paradyn identify``: read, identify, write, print."""
-    from ..viz.identification_plots import save_force_plot
+    from ..viz.figures import write_pngs
+    from ..viz.identification_plots import forces_png
 
     cvxpy()  # before any work: its absence is not the data's fault
     setup = load(args.config)
@@ -68,20 +69,19 @@ def identify_command(args) -> int:
         identified = robot.with_inertial_parameters(result.standard)
     except ConfigError as error:
         raise ConfigError(f"{what}: the identified parameters: {error}") from None
-    source = setup.config.source
-    document = config_document(identified.model.mechanism, source, out)
+    document = config_document(identified.model.mechanism, setup.config, out)
     header = [f"{what} with the masses, centres of mass, inertias and friction identified from {args.data}",
               f"(paradyn identify; cutoff {measurements.cutoff:.6g} Hz, {len(result.t)} samples): RMS force",
               f"residual {result.rms:.6g} N, the config's {result.rms_config:.6g} N."]
     text = dumps(document, header=header)
+    png = forces_png(result, robot.legs, title=f"paradyn identify: {what}, {args.data}")  # before any file
     make_folder(out, f"--out {out}")
 
     def write():
         with atomic_write(out / "identified.toml", encoding="utf-8") as file:
             file.write(text)
-        files = [out / "identified.toml", write_parameters_csv(out / "parameters.csv", result)]
-        files.append(save_force_plot(result, robot.legs, out, title=f"paradyn identify: {what}, {args.data}"))
-        return files
+        return [out / "identified.toml", write_parameters_csv(out / "parameters.csv", result),
+                *write_pngs({"forces.png": png}, out)]
 
     files = written(write)
     base = result.base

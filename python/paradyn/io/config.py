@@ -125,6 +125,9 @@ class Config:
         for the built-in example.
     actuator : paradyn.actuator.Actuator or None
         The ``[actuator]`` table; None when the file has none.
+    document : dict
+        The document as read (empty for the built-in example): what a config
+        written from this one keeps of it (:mod:`paradyn.io.config_writer`).
     """
 
     robot: dict = field(default_factory=dict)
@@ -134,6 +137,7 @@ class Config:
     mechanism: Mechanism | None = None
     label: str | None = None
     actuator: Actuator | None = None
+    document: dict = field(default_factory=dict, compare=False, repr=False)
 
 
 def load_config(path=None):
@@ -205,7 +209,7 @@ def config_from_document(document, *, label="document", source=None):
     except InvalidValue as problem:
         raise ConfigError(f"{label}: {problem}") from None
     return Config(robot=robot, trajectory=trajectory, limits=limits, source=source, mechanism=mechanism,
-                  label=label, actuator=actuator)
+                  label=label, actuator=actuator, document=document)
 
 
 def read_toml(source, label):

@@ -80,18 +80,16 @@ KEPT_TABLES = ("trajectory", "limits", "actuator")
 """The tables of the source config that a written config keeps as they were."""
 
 
-def config_document(mechanism, source=None, folder=None) -> dict:
+def config_document(mechanism, config, folder=None) -> dict:
     """The family-form config of `mechanism`, with the ``[trajectory]``,
-    ``[limits]``, ``[actuator]`` tables and each leg's ``actuator`` of the
-    config file `source` (a pathlib.Path; None: the paper's example, whose
-    tables are all defaults). A CSV trajectory's ``file`` is made relative
-    to `folder`, where the document will be written."""
+    ``[limits]``, ``[actuator]`` tables and each leg's ``actuator`` of
+    `config` (a :class:`paradyn.io.config.Config`; the paper's example has
+    none: all defaults). A CSV trajectory's ``file`` is made relative to
+    `folder`, where the document will be written."""
     import os
 
-    from .config import read_toml
-
     document = mechanism_document(mechanism)
-    original = {} if source is None else read_toml(source, str(source))
+    original = config.document
     for key in KEPT_TABLES:
         if isinstance(original.get(key), dict):
             document[key] = dict(original[key])
@@ -101,7 +99,7 @@ def config_document(mechanism, source=None, folder=None) -> dict:
         if isinstance(own.get("actuator"), dict):
             entry["actuator"] = dict(own["actuator"])
     trajectory = document.get("trajectory", {})
-    if "file" in trajectory and source is not None and folder is not None:
-        motion = (source.parent / trajectory["file"]).absolute()
+    if "file" in trajectory and config.source is not None and folder is not None:
+        motion = (config.source.parent / trajectory["file"]).absolute()
         trajectory["file"] = os.path.relpath(motion, os.path.abspath(folder))
     return document

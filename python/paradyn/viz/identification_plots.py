@@ -5,9 +5,7 @@ when a figure is made."""
 
 from __future__ import annotations
 
-import numpy as np
-
-from .figures import new_figure, png_bytes, write_pngs
+from .figures import new_figure, png_bytes
 
 
 def plot_forces(identification, legs, figure):
@@ -23,17 +21,16 @@ def plot_forces(identification, legs, figure):
         ax.grid(True, alpha=0.3)
     axes[0].legend(loc="upper right", fontsize="small", ncols=3)
     axes[-1].set_xlabel("t (s)")
-    rms = lambda d: float(np.sqrt(np.mean(d ** 2)))  # noqa: E731
-    axes[0].set_title(f"RMS residual: config {rms(result.force - result.predicted_config):.4g} N, "
-                      f"identified {rms(result.force - result.predicted):.4g} N", fontsize="small")
+    axes[0].set_title(f"RMS residual: config {result.rms_config:.4g} N, identified {result.rms:.4g} N",
+                      fontsize="small")
     return axes
 
 
-def save_force_plot(identification, legs, out_dir, title=None):
-    """Write ``forces.png`` (:func:`plot_forces`), whole or not at all; return its path."""
+def forces_png(identification, legs, title=None):
+    """PNG bytes of :func:`plot_forces`."""
     figure = new_figure(7.5, 1.0 + 1.4 * len(legs))
     plot_forces(identification, legs, figure)
-    return write_pngs({"forces.png": png_bytes(figure, title)}, out_dir)[0]
+    return png_bytes(figure, title)
 
 
 def excitation_png(motion, units, title=None):
