@@ -30,10 +30,10 @@ Status ComputedTorque::force(Data& data, VectorRef q, VectorRef qd, VectorRef q_
   const VecX command = qdd_ref + kd_ * (qd_ref - qd) + kp_ * (q_ref - q);
   const VecX tau = data.mass_matrix * command + data.bias_force;
   f.noalias() = data.jacobian_inverse.transpose() * tau;  // J^T f = tau
-  // The actuators' friction as forward dynamics has it: cancelled exactly.
+  // The actuators' friction as forward dynamics has it: cancelled exactly
+  // (nothing added without it, where -0.0 + 0.0 would change a force's sign bit).
   for (int i = 0; i < model_.legs(); ++i) {
-    const FrictionParameters& friction = model_.leg(i).friction;
-    if (has_friction(friction)) f(i) += smooth_friction_force(friction, data.stroke_rate(i));
+    if (has_friction(model_.leg(i).friction)) f(i) += smoothed_friction(model_, data, i);
   }
   return f.allFinite() ? Status::ok : Status::non_finite_result;
 }

@@ -13,6 +13,11 @@ void bias_force(const Model& model, Data& data) {
   data.bias_force = data.generalized_force;
 }
 
+double smoothed_friction(const Model& model, const Data& data, int i) {
+  const FrictionParameters& friction = model.leg(i).friction;
+  return has_friction(friction) ? smooth_friction_force(friction, data.stroke_rate(i)) : 0.0;
+}
+
 namespace {
 
 template <int K>
@@ -23,10 +28,7 @@ Status solve(const Model& model, const Data& data, VectorRef force, VecX& qdd) {
   // What reaches the bodies: the actuator forces less their friction, its
   // sign smoothed so that the motion stays continuous through rest.
   VecK driving = fixed<K, 1>(force);
-  for (int i = 0; i < K; ++i) {
-    const FrictionParameters& friction = model.leg(i).friction;
-    if (has_friction(friction)) driving(i) -= smooth_friction_force(friction, data.stroke_rate(i));
-  }
+  for (int i = 0; i < K; ++i) driving(i) -= smoothed_friction(model, data, i);  // x - 0 is x, bit for bit
   const VecK generalized = fixed<K, K>(data.jacobian).transpose() * driving - fixed<K, 1>(data.bias_force);
   const VecK result = cholesky.solve(generalized);
   if (!result.allFinite()) return Status::non_finite_result;

@@ -29,8 +29,9 @@ void inverse_dynamics_k(const Model& model, Data& data) {
   // without it, whatever the rate.
   for (int i = 0; i < K; ++i) {
     const FrictionParameters& friction = model.leg(i).friction;
-    data.friction(i) = has_friction(friction) ? friction_force(friction, data.stroke_rate(i)) : 0.0;
-    if (has_friction(friction)) force(i) += data.friction(i);
+    const bool with = has_friction(friction);
+    data.friction(i) = with ? friction_force(friction, data.stroke_rate(i)) : 0.0;
+    if (with) force(i) += data.friction(i);
   }
   fixed<K, 1>(data.force) = force;
   fixed<K, 1>(data.power) = force.cwiseProduct(fixed<K, 1>(data.stroke_rate));  // p32 = v32 f32

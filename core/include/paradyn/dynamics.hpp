@@ -21,9 +21,12 @@ void mass_matrix(const Model& model, Data& data);
 // runs accelerations() at qdd = 0 and inverse_dynamics().
 void bias_force(const Model& model, Data& data);
 
+// Leg i's actuator friction as forward dynamics takes it, at data's stroke
+// rate: its sign smoothed (friction.hpp); exactly 0 without friction.
+double smoothed_friction(const Model& model, const Data& data, int i);
+
 // qdd = M^-1 (J^T (f - f_friction) - h) at (q, qd) under the actuator forces
-// f (one per leg), f_friction each actuator's friction with its sign
-// smoothed (friction.hpp). Returns positions()'s or velocities()'s failure (a singular pose
+// f (one per leg), f_friction each actuator's smoothed_friction. Returns positions()'s or velocities()'s failure (a singular pose
 // stops it: the forces no longer determine the motion near it),
 // singular_mass_matrix when M is not positive definite, or
 // non_finite_result. Data then holds positions, velocities, M and h.
