@@ -140,6 +140,7 @@ void bind_model(nb::module_& m) {
       .def_rw("hooke_axis", &LegParameters::hooke_axis)
       .def_rw("axis", &LegParameters::axis, nb::arg().none())
       .def_rw("closed_length", &LegParameters::closed_length, nb::arg().none())
+      .def_rw("rod_length", &LegParameters::rod_length, nb::arg().none())
       .def_rw("ball_axis", &LegParameters::ball_axis, nb::arg().none())
       .def_rw("cylinder", &LegParameters::cylinder)
       .def_rw("piston", &LegParameters::piston)

@@ -268,9 +268,17 @@ def resolve_document(document):
             leg["axis"] = _direction(entry.get("axis"), f"{what}.axis")
             if abs(leg["axis"] @ n0) < _DEGENERATE:
                 raise ValueError(f"{what}: the rod is perpendicular to its slider at home")
-            leg["rod_length"] = home_length
+            # The rod's length (default the leg's at home) puts the Hooke centre at
+            # home at the root of |home_leg - stroke axis| = length nearer base.
+            length = _scalar(entry, "rod_length", home_length, what)
+            along = leg["axis"] @ home_leg
+            discriminant = along**2 - home_leg @ home_leg + length**2
+            if discriminant < 0.0:
+                raise ValueError(f"{what}.rod_length cannot reach the ball joint from the slider at home")
+            leg["home_stroke"] = 0.0 if length == home_length else along - np.sign(along) * np.sqrt(discriminant)
+            leg["rod_length"] = length
             leg["slider"] = {"mass": _mass(entry.get("slider", {}), f"{what}.slider")}
-            leg["rod"] = _rod(entry.get("rod", {}), home_length, f"{what}.rod")
+            leg["rod"] = _rod(entry.get("rod", {}), length, f"{what}.rod")
         legs.append(leg)
     return {"gravity": gravity, "platform": platform, "chain": chain, "leg": legs}
 
@@ -405,7 +413,10 @@ class FamilyReference:
         self._legs = []
         for leg in doc["leg"]:
             name = leg["name"]
+            # The leg (rod) axis at home, from the Hooke centre there.
             home_leg = platform["origin"] + leg["platform"] - leg["base"]
+            if leg["kind"] == "PUS":
+                home_leg = home_leg - leg["home_stroke"] * leg["axis"]
             frame = _hooke_frame(leg["hooke_axis"], home_leg / np.linalg.norm(home_leg))
             # n0 in the Hooke frame (u, w0, v) is (-cos beta, 0, sin beta),
             # written so (components within [-1, 1], the w0 one exactly 0)
@@ -455,7 +466,7 @@ class FamilyReference:
                     rod, self._rod_inertia(leg["rod"], axis), pin.SE3.Identity()
                 )
                 joints, tip_length = (slider, cross, rod), leg["rod_length"]
-                home = np.zeros(3)
+                home = np.array([leg["home_stroke"], 0.0, 0.0])
             tip = model.addFrame(
                 pin.Frame(
                     f"{name}_tip",

@@ -90,7 +90,25 @@ _KINEMATICS = ("stroke", "stroke_rate", "stroke_accel", "phi10", "phi21", "phi10
 @pytest.mark.parametrize("seed", range(3))
 def test_every_kind_of_member(kind, seed):
     rng = np.random.default_rng(1000 + seed)
-    document = random_member(rng, kind)
+    assert_member_agrees(random_member(rng, kind), rng)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_pus_legs_with_their_rod_length_given(seed):
+    # A calibrated rod is not as long as the leg at home: the Hooke centre
+    # there is off the base point, on the slider's root nearer it.
+    rng = np.random.default_rng(3000 + seed)
+    document = random_member(rng, "hexaglide")
+    for leg in document["leg"]:
+        home = np.add(document["platform"]["origin"], leg["platform"]) - leg["base"]
+        leg["rod_length"] = float(np.linalg.norm(home) * (1.0 + rng.uniform(-0.02, 0.02)))
+    robot = member_robot(document)
+    home_stroke = robot.evaluate_one(robot.home, np.zeros(6), np.zeros(6))["stroke"]
+    assert np.all(np.abs(home_stroke) > 1e-4)  # the home pose has strokes of its own
+    assert_member_agrees(document, rng)
+
+
+def assert_member_agrees(document, rng):
     robot = member_robot(document)
     reference = FamilyReference(document)
     assert robot.coordinates == tuple(reference.coordinate_names)

@@ -6,8 +6,10 @@ import dataclasses
 import json
 import math
 import os
+import pathlib
 import re
 
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -99,10 +101,10 @@ def test_the_family_example_is_read_into_a_mechanism(tmp_path):
                 hooke_axis=(1.0, 0.0, 0.0), ball_axis=(0.0, 0.0, 1.0), closed_length=1.5,
                 cylinder=Tube(mass=2.5, com=0.6, inertia_transverse=0.3, inertia_axial=0.0, length=None),
                 piston=Tube(mass=1.5, com=0.625, inertia_transverse=0.1953125, inertia_axial=0.0, length=None),
-                axis=None, slider=None, rod=None),
+                axis=None, rod_length=None, slider=None, rod=None),
             Leg(name="D", kind="PUS", base=(0.6, 0.0, 1.0), platform=(0.2, 0.0, 0.0),
                 hooke_axis=(1.0, 0.0, 0.0), ball_axis=(0.0, 0.0, 1.0), closed_length=None, cylinder=None,
-                piston=None, axis=(0.0, 0.0, 1.0), slider=Slider(mass=2.0),
+                piston=None, axis=(0.0, 0.0, 1.0), rod_length=None, slider=Slider(mass=2.0),
                 rod=Rod(mass=1.0, com=0.3, inertia_transverse=0.03, inertia_axial=0.0)),
         ),
     )
@@ -217,6 +219,8 @@ LEG_C = '[[leg]]\nname = "C"\nkind = "UPS"\nbase = [0, 1, 0]\nplatform = [0, 0.2
      r"leg\.D\.piston: a key of a UPS leg, not of this PUS one"),
     (replaced(FAMILY_EXAMPLE, "slider = { mass = 2.0 }", "closed_length = 1.0"),
      r"leg\.D\.closed_length: a key of a UPS leg, not of this PUS one"),
+    (replaced(FAMILY_EXAMPLE, "closed_length = 1.5", "closed_length = 1.5\nrod_length = 1.5"),
+     r"leg\.A\.rod_length: a key of a PUS leg, not of this UPS one"),
     # required keys
     (replaced(FAMILY_EXAMPLE, "hooke_axis = [1.0, 0.0, 0.0]\nclosed", "closed"), r"leg\.A\.hooke_axis: required"),
     (replaced(FAMILY_EXAMPLE, "axis = [0.0, 0.0, 1.0]\nhooke", "hooke"), r"leg\.D\.axis: required for a PUS leg"),
@@ -446,6 +450,55 @@ def test_a_bad_family_config_from_the_cli_is_one_line_and_writes_nothing(tmp_pat
     assert_one_line_error(*run(capsys, "run", config, "--out", tmp_path / "out"),
                           f'{config}: leg.D.kind: expected "UPS" or "PUS", got string "PPS"')
     assert not (tmp_path / "out").exists()
+
+
+def _with_rod(length):
+    """examples/pus3_paper_leg.toml with its PUS leg's rod_length set."""
+    import tomllib
+
+    with open(pathlib.Path(__file__).resolve().parent.parent / "examples" / "pus3_paper_leg.toml", "rb") as file:
+        document = tomllib.load(file)
+    leg = next(leg for leg in document["leg"] if leg["kind"] == "PUS")
+    leg["rod_length"] = length
+    return document, leg
+
+
+def test_a_pus_leg_s_rod_length_sets_its_home_stroke_and_is_written_back():
+    from paradyn.io.config import config_from_document
+    from paradyn.io.config_writer import mechanism_document
+
+    document, leg = _with_rod(None)
+    del leg["rod_length"]
+    ball = np.add(document["platform"]["origin"], leg["platform"])
+    length = float(np.linalg.norm(ball - leg["base"]))
+    default = paradyn.Robot.from_config(config_from_document(document))
+    i = default.legs.index(leg["name"])
+    assert default.model.leg(i).parameters.rod_length == length
+    leg["rod_length"] = length + 0.01
+    robot = paradyn.Robot.from_config(config_from_document(document))
+    own = robot.model.leg(i).parameters
+    assert own.rod_length == length + 0.01 and own.rod.com == pytest.approx(own.rod_length / 2)  # its default
+    k = len(robot.coordinates)
+    sample = robot.evaluate_one(robot.home, np.zeros(k), np.zeros(k))
+    # The Hooke centre at home, base + stroke axis, is the rod's length from the ball joint, on the root nearer base.
+    axis = np.asarray(leg["axis"]) / np.linalg.norm(leg["axis"])
+    centre = np.asarray(leg["base"]) + sample["stroke"][i] * axis
+    assert np.linalg.norm(ball - centre) == pytest.approx(length + 0.01, rel=1e-14)
+    assert 0.0 < abs(sample["stroke"][i]) < 0.05
+    assert float(sample["phi10"][i]) == pytest.approx(0.0, abs=1e-14)  # the Hooke angles' zero is the home pose
+    assert float(sample["phi21"][i]) == pytest.approx(0.0, abs=1e-14)
+    assert mechanism_document(robot.model.mechanism)["leg"][i]["rod_length"] == length + 0.01
+
+
+@pytest.mark.parametrize("length, match", [(0.1, r"rod_length is too short to reach the ball joint from the slider "
+                                                  r"at home \(got 0\.1\)"),
+                                           (-1.0, r"rod_length must be positive \(got -1\)")])
+def test_a_rod_length_the_model_refuses_is_one_line_naming_it(length, match):
+    from paradyn.io.config import config_from_document
+
+    document, leg = _with_rod(length)
+    with pytest.raises(ConfigError, match=rf"leg\.{leg['name']}\.{match}"):
+        paradyn.Robot.from_config(config_from_document(document))
 
 
 def test_robot_from_config_takes_a_config_already_read(tmp_path):

@@ -86,7 +86,15 @@ Leg leg_model(const LegParameters& p, const std::string& key, const Vec3& platfo
   const Vec3 ball = platform_origin + p.platform;  // at home
   const double home_length = (ball - p.base).norm();
   if (!(home_length > 0.0)) reject(key + ".platform", "puts the ball joint on the leg's base point at home");
-  leg.home_axis = (ball - p.base) / home_length;
+  const Vec3 toward = (ball - p.base) / home_length;
+  std::visit(
+      [&](const auto& kind) {
+        const auto resolved = legs::resolve(kind, p, key, home_length, toward);
+        leg.home_axis = legs::home_axis(resolved, key, p.base, ball, toward);
+        leg.type = resolved;
+        leg.layout = legs::layout(kind);
+      },
+      legs::type_of(p.kind));
 
   // The Hooke joint's frame (u, w0, v) and the home axis's elevation beta in it.
   const Vec3& u = leg.hooke_axis;
@@ -99,12 +107,6 @@ Leg leg_model(const LegParameters& p, const std::string& key, const Vec3& platfo
   leg.cos_beta = std::cos(beta);
   leg.sin_beta = std::sin(beta);
 
-  std::visit(
-      [&](const auto& kind) {
-        leg.type = legs::resolve(kind, p, key, home_length, leg.home_axis);
-        leg.layout = legs::layout(kind);
-      },
-      legs::type_of(p.kind));
   validation::require_friction(key + ".friction", p.friction);
   leg.friction = p.friction;
   return leg;

@@ -190,6 +190,9 @@ class Leg:
         UPS: its two bodies; None for a PUS leg.
     axis : Vector or None
         PUS: the slider's direction, fixed in the base; None for a UPS leg.
+    rod_length : float or None
+        PUS: the rod's length (m); None: the distance from `base` to the
+        ball joint at home (the stroke is zero there), and for a UPS leg.
     slider : Slider or None
         PUS: its slider; None for a UPS leg.
     rod : Rod or None
@@ -211,6 +214,7 @@ class Leg:
     cylinder: Tube | None
     piston: Tube | None
     axis: Vector | None
+    rod_length: float | None
     slider: Slider | None
     rod: Rod | None
     friction: Friction = Friction()

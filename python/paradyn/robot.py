@@ -514,7 +514,7 @@ def _core_mechanism(mechanism: Mechanism):
     for leg in mechanism.legs:
         entry = _core.LegParameters()
         set_fields(entry, leg, ("name", "kind", "base", "platform", "hooke_axis", "ball_axis", "closed_length",
-                                "axis"))
+                                "axis", "rod_length"))
         for body in ("cylinder", "piston", "rod"):
             given = getattr(leg, body)
             if given is not None:

@@ -398,6 +398,8 @@ FAMILY = (
     _inline("piston", "the piston, ending in the ball joint", _UPS),
     *_tube("piston", "from the ball joint back along the leg"),
     Key("leg.axis", "vector", "—", "the slider's direction, fixed in the base", only_for=_PUS, required_for=_PUS),
+    Key("leg.rod_length", "number", "m", "the rod's length, Hooke centre to ball joint",
+        derived="the distance from `base` to the ball joint at home (zero stroke there)", only_for=_PUS),
     _inline("slider", "the slider (it translates along `axis`)", _PUS),
     Key("leg.slider.mass", "number", "kg", "the slider's mass", 0.0),
     _inline("rod", "the rod, of fixed length, from the Hooke centre to the ball joint", _PUS),

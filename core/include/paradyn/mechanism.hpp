@@ -62,6 +62,7 @@ struct LegParameters {
   Vec3 hooke_axis = Vec3::UnitX();        // the Hooke joint's first axis (normalised)
   std::optional<Vec3> axis;               // PUS only: the slider's direction (normalised)
   std::optional<double> closed_length;    // UPS only: the length at zero stroke; default the length at home
+  std::optional<double> rod_length;       // PUS only: the rod's length; default |ball - base| at home
   std::optional<Vec3> ball_axis;          // platform axes, for the ball-joint angle; default the platform normal
   AxialBodyParameters cylinder;  // UPS: com from the base along the leg
   AxialBodyParameters piston;    // UPS: com from the ball joint back along the leg

@@ -25,7 +25,7 @@ inline LegLayout layout(const PusLeg&) {
 }
 
 // The kind's keys of LegParameters, defaults resolved and checked; the rod's
-// length is the leg's at home.
+// length by default the leg's at home (the Hooke centre at `base` there).
 inline PusLeg resolve(const PusLeg&, const LegParameters& p, const std::string& key, double home_length,
                       const Vec3& home_axis) {
   using validation::reject;
@@ -33,16 +33,32 @@ inline PusLeg resolve(const PusLeg&, const LegParameters& p, const std::string& 
   if (p.closed_length) reject(key + ".closed_length", "is for UPS legs (a PUS leg's rod has a constant length)");
   PusLeg pus;
   pus.slider_axis = validation::unit_vector(key + ".axis", *p.axis);
-  pus.rod_length = home_length;
+  pus.rod_length = p.rod_length.value_or(home_length);
+  validation::require_positive(key + ".rod_length", pus.rod_length);
   const double along = pus.slider_axis.dot(home_axis);
   if (!(std::abs(along) > 1e-9)) {
     reject(key, "has its rod perpendicular to its slider at home: the slider cannot move the platform there");
   }
-  pus.branch = along > 0.0 ? 1.0 : -1.0;
+  pus.branch = along > 0.0 ? 1.0 : -1.0;  // the root nearer base at home
   validation::require_non_negative(key + ".slider.mass", p.slider_mass);
   pus.slider_mass = p.slider_mass;
   pus.rod = axial_body(key + ".rod", p.rod, pus.rod_length);
   return pus;
+}
+
+// The rod's axis at home, n0: `toward` (base to ball) when the rod is as long
+// as that, else from the Hooke centre the rod's length puts on the slider.
+inline Vec3 home_axis(const PusLeg& pus, const std::string& key, const Vec3& base, const Vec3& ball,
+                      const Vec3& toward) {
+  const Vec3 d = ball - base;
+  if (pus.rod_length == d.norm()) return toward;
+  const double along = pus.slider_axis.dot(d);
+  const double discriminant = along * along - (d.squaredNorm() - pus.rod_length * pus.rod_length);
+  if (!(discriminant >= 0.0)) {
+    validation::reject(key + ".rod_length", "is too short to reach the ball joint from the slider at home", pus.rod_length);
+  }
+  const Vec3 rod = d - (along - pus.branch * std::sqrt(discriminant)) * pus.slider_axis;
+  return rod.normalized();
 }
 
 inline void zero_terms(const PusLeg& pus, LegChain& c) {

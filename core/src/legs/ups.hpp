@@ -27,6 +27,7 @@ inline LegLayout layout(const UpsLeg&) {
 inline UpsLeg resolve(const UpsLeg&, const LegParameters& p, const std::string& key, double home_length, const Vec3&) {
   using validation::reject;
   if (p.axis) reject(key + ".axis", "is for PUS legs (a UPS leg's actuator lies along the leg)");
+  if (p.rod_length) reject(key + ".rod_length", "is for PUS legs (a UPS leg's length is its stroke's)");
   UpsLeg ups;
   ups.closed_length = p.closed_length.value_or(home_length);
   validation::require_positive(key + ".closed_length", ups.closed_length);
@@ -39,6 +40,11 @@ inline UpsLeg resolve(const UpsLeg&, const LegParameters& p, const std::string& 
   ups.piston = axial_body(key + ".piston", p.piston, ups.piston_length);
   ups.piston.com = ups.piston_length - ups.piston.com;
   return ups;
+}
+
+// The leg's axis at home, n0: along `toward`, the unit vector from base to the ball.
+inline Vec3 home_axis(const UpsLeg&, const std::string&, const Vec3&, const Vec3&, const Vec3& toward) {
+  return toward;
 }
 
 // Which terms of the chain's recursion are exact zeros (chain.hpp).

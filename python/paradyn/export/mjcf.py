@@ -159,13 +159,14 @@ def _ups_bodies(leg, own, stroke):
 
 def _pus_bodies(leg, own, stroke):
     name, base, n0, u, w0 = leg.name, leg.base, leg.home_axis, leg.hooke_axis, leg.hooke_second_axis
-    ball = base + own.rod_length * n0  # the Hooke centre at zero stroke, home
+    centre = base + stroke * own.slider_axis  # the Hooke centre at home
+    ball = centre + own.rod_length * n0
     return [
-        _Body(f"{name}_slider", None, base, "slide", own.slider_axis, own.slider_mass, base, None,
-              shape=[(base, base)]),
-        _Body(f"{name}_cross", f"{name}_slider", base, "hinge", u, 0.0, base, None),
-        _axial_body(f"{name}_rod", f"{name}_cross", base, "hinge", w0, own.rod, own.rod_length, n0,
-                    shape=[(base, ball)], sites=[(f"{name}_tip", ball)]),
+        _Body(f"{name}_slider", None, centre, "slide", own.slider_axis, own.slider_mass, centre, None,
+              shape=[(centre, centre)]),
+        _Body(f"{name}_cross", f"{name}_slider", centre, "hinge", u, 0.0, centre, None),
+        _axial_body(f"{name}_rod", f"{name}_cross", centre, "hinge", w0, own.rod, own.rod_length, n0,
+                    shape=[(centre, ball)], sites=[(f"{name}_tip", ball)]),
     ]
 
 

@@ -50,7 +50,9 @@ def _ups_keys(leg):
 def _pus_keys(leg):
     rod = _axial(leg.rod)
     rod.pop("length", None)  # a rod's length is the leg's geometry
-    return {"axis": _vector(leg.axis), "slider": {"mass": float(leg.slider_mass)}, "rod": rod}
+    entry = {"axis": _vector(leg.axis)}
+    _set(entry, "rod_length", leg.rod_length)
+    return entry | {"slider": {"mass": float(leg.slider_mass)}, "rod": rod}
 
 
 LEG_KEYS = {"UPS": _ups_keys, "PUS": _pus_keys}
