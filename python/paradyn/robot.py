@@ -174,6 +174,20 @@ class Robot:
         return robot
 
     @classmethod
+    def from_description(cls, description: _core.Mechanism) -> Robot:
+        """A member from the core's description of it (:attr:`model`'s
+        ``mechanism``, edited: what calibration and identification change).
+
+        Raises
+        ------
+        ConfigError
+            One line naming the key the model refuses.
+        """
+        robot = cls.__new__(cls)
+        robot._build(description)
+        return robot
+
+    @classmethod
     def from_config(cls, config=None) -> Robot:
         """The robot of a config: the paper's (its keys) or a member of the
         family (``[[chain]]`` and ``[[leg]]``).
@@ -255,9 +269,7 @@ class Robot:
             For a wrong shape, a value that is not finite, or one the model
             refuses (a negative mass, an inertia no body has), naming it.
         """
-        robot = type(self).__new__(type(self))
-        robot._build(mechanism_with(self._model, values))
-        return robot
+        return type(self).from_description(mechanism_with(self._model, values))
 
     def regressor(self, q, qd, qdd, *, threads=None, check=True) -> np.ndarray:
         """``Y`` of N samples, shape (N, n, p): ``force = Y @ pi`` with ``pi``

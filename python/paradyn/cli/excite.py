@@ -2,7 +2,7 @@
 write it as a motion CSV file, with its plot."""
 
 from ..identify import excitation
-from ..identify.excitation import TILT_MAX
+from ..identify.bounds import TILT_MAX
 from ..io.motion_csv import write_motion_csv
 from .common import (FORMATTER, add_config_argument, load, make_folder, output_file, positive_integer, positive_number,
                      written)

@@ -32,11 +32,9 @@ import numpy as np
 from ..errors import ParadynError
 from ..motion import motion_from_arrays
 from .base import base_parameters, typical_sizes
+from .bounds import TILT_MAX, excess, sample_bounds
 
 PENALTY = 1e3
-TILT_MAX = 0.35
-"""rad (20 deg): the default bound of each Hooke joint's and the platform's tilt."""
-_SIGNED = ("stroke_rate", "stroke_accel", "force")  # bounded in magnitude
 
 
 @dataclass(frozen=True)
@@ -133,7 +131,7 @@ def excitation(robot, duration, *, period=None, harmonics=5, rate=200.0, limits=
     span = np.where(revolute, 0.1, 0.03 * robot.model.characteristic_length)
     design_t = np.linspace(0.0, period, 8 * harmonics * 4, endpoint=False)
     check_t = np.linspace(0.0, period, 16 * harmonics * 4, endpoint=False)
-    bounds = _bounds(limits, condition_max, tilt_max, stroke_rate_max, stroke_accel_max)
+    bounds = sample_bounds(limits, condition_max, tilt_max, stroke_rate_max, stroke_accel_max)
 
     order = np.arange(2, harmonics + 1)
     coulomb = _coulomb_columns(robot, names, base)
@@ -151,17 +149,10 @@ def excitation(robot, duration, *, period=None, harmonics=5, rate=200.0, limits=
             res = robot.evaluate(*motion, outputs=tuple(bounds), check=False, threads=1)
         except ParadynError:
             return math.inf
-        excess = 0.0
-        for name, bound in bounds.items():
-            if name == "stroke":
-                low, high = bound
-                below, above = np.maximum(low - res[name], 0.0), np.maximum(res[name] - high, 0.0)
-                excess += float(np.sum(below**2 + above**2))
-                continue
-            value = np.abs(res[name]) if name in _SIGNED else res[name]
-            value = np.where(np.isfinite(value), value, 1e6 * bound)
-            excess += float(np.sum(np.maximum(value / bound - 1.0, 0.0) ** 2))
-        return excess
+        total = 0.0
+        for value in excess(res, bounds).values():
+            total += float(np.sum(value))
+        return total
 
     def objective(x):
         sine, cosine = unpack(x)
@@ -230,25 +221,3 @@ def _condition(w):
     if not eigenvalues[0] > 1e-24 * eigenvalues[-1]:
         return 1e12
     return float(np.sqrt(eigenvalues[-1] / eigenvalues[0]))
-
-
-def _bounds(limits, condition_max, tilt_max, stroke_rate_max, stroke_accel_max):
-    """output name -> its bound (for the stroke, (low, high)): what every sample keeps."""
-    bounds = {"jacobian_cond": condition_max, "leg_cond": condition_max, "hooke_angle": tilt_max,
-              "platform_tilt": tilt_max}
-    if limits is not None:
-        if limits.stroke_min is not None or limits.stroke_max is not None:
-            low = -math.inf if limits.stroke_min is None else limits.stroke_min
-            high = math.inf if limits.stroke_max is None else limits.stroke_max
-            bounds["stroke"] = (low, high)
-        for name in ("hooke_angle", "ball_angle", "platform_tilt"):
-            bound = getattr(limits, f"{name}_max")
-            if bound is not None:
-                bounds[name] = min(bound, bounds.get(name, math.inf))
-        if limits.force_max is not None:
-            bounds["force"] = limits.force_max
-    if stroke_rate_max is not None:
-        bounds["stroke_rate"] = stroke_rate_max
-    if stroke_accel_max is not None:
-        bounds["stroke_accel"] = stroke_accel_max
-    return bounds

@@ -20,7 +20,7 @@ import numpy as np
 
 from ..errors import MotionError, PoseError
 from ..forward import forward_kinematics
-from ..io.csv_table import parse_cell, read_csv_table
+from ..io.csv_table import column_values, read_csv_table
 from ..io.results_csv import write_number_table
 
 FILTER_ORDER = 4
@@ -86,8 +86,7 @@ def read_measurements(path, robot):
     """
     table = read_csv_table(path)
     label = table.label
-    header = [cell.strip() for cell in table.header]
-    columns = {name: j for j, name in enumerate(header)}
+    columns = {cell.strip() for cell in table.header}
     forces = [f"force_{leg}" for leg in robot.legs]
     strokes = [f"stroke_{leg}" for leg in robot.legs]
     coordinates = list(robot.coordinates)
@@ -102,12 +101,7 @@ def read_measurements(path, robot):
     if missing:
         raise MotionError(f"{label}: missing column(s): {', '.join(missing)}")
     wanted = ["t", *pose_columns, *forces]
-    values = np.empty((len(table.rows), len(wanted)))
-    for i, (number, row) in enumerate(table.rows):
-        if len(row) != len(header):
-            raise MotionError(f"{label}: line {number}: expected {len(header)} values, got {len(row)}")
-        for c, name in enumerate(wanted):
-            values[i, c] = parse_cell(row[columns[name]], f"{label}: line {number}, column {name}")
+    values = column_values(table, wanted)
     if len(values) < MIN_SAMPLES:
         raise MotionError(f"{label}: need at least {MIN_SAMPLES} samples to identify, got {len(values)}")
     t = values[:, 0]

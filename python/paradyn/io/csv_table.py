@@ -1,9 +1,10 @@
 """Reading a CSV file of numbers: its header, its rows, and each cell as a
 finite float, with one-line errors naming the file, the line and the column.
 
-Shared by the motion reader (:mod:`paradyn.io.motion_csv`) and the results
-reader (:mod:`paradyn.io.results_csv`), so that a malformed file gives the
-same messages in both.
+Shared by the readers of motions (:mod:`paradyn.io.motion_csv`), results
+(:mod:`paradyn.io.results_csv`) and measurements (:mod:`paradyn.identify`,
+:mod:`paradyn.calibrate`), so that a malformed file gives the same messages
+in all.
 """
 
 import codecs
@@ -12,6 +13,8 @@ import math
 import os
 import pathlib
 from dataclasses import dataclass
+
+import numpy as np
 
 from ..errors import MotionError
 
@@ -68,6 +71,22 @@ def read_csv_table(path):
         raise MotionError(f"{label}: empty file")
     (header_line, header), *rest = rows
     return CsvTable(label, header_line, header, rest)
+
+
+def column_values(table, names):
+    """The finite numbers of the columns `names` of every row of `table`,
+    shape (rows, len(names)); a MotionError naming the line (and column) of
+    a row of the wrong length or a cell that is not a finite number. The
+    header's cells are taken stripped; `names` must all be among them."""
+    header = [cell.strip() for cell in table.header]
+    columns = {name: j for j, name in enumerate(header)}
+    values = np.empty((len(table.rows), len(names)))
+    for i, (number, row) in enumerate(table.rows):
+        if len(row) != len(header):
+            raise MotionError(f"{table.label}: line {number}: expected {len(header)} values, got {len(row)}")
+        for c, name in enumerate(names):
+            values[i, c] = parse_cell(row[columns[name]], f"{table.label}: line {number}, column {name}")
+    return values
 
 
 def _read_lines(path, label):
