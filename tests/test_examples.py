@@ -99,8 +99,21 @@ def test_identification_rehearsal_finds_the_machine(tmp_path):
     assert (tmp_path / "rehearsal" / "identified.toml").exists()
 
 
+def test_calibration_rehearsal_finds_the_machine(tmp_path):
+    """The Gough-Stewart as built, calibrated: the forward kinematics within
+    20 um and 50 urad of the machine's poses where the config's is off by
+    more than a millimetre (docs/calibration.md shows the run)."""
+    out = run(EXAMPLES / "calibration_rehearsal.py", "rehearsal", cwd=tmp_path)
+    shown = r"position error: config largest ([\d.]+) mm, RMS [\d.]+ mm; calibrated largest ([\d.]+) mm"
+    nominal, calibrated = map(float, re.search(shown, out).groups())
+    assert nominal > 1.0 and calibrated < 0.02, out
+    angles = r"orientation error: config largest [\d.]+ mrad, RMS [\d.]+ mrad; calibrated largest ([\d.]+) mrad"
+    assert float(re.search(angles, out).group(1)) < 0.05, out
+    assert (tmp_path / "rehearsal" / "calibrated" / "calibrated.toml").exists()
+
+
 @pytest.mark.parametrize("name", ["design_study.py", "feed_forward.py", "control_loop.py",
-                                  "identification_rehearsal.py"])
+                                  "identification_rehearsal.py", "calibration_rehearsal.py"])
 def test_examples_say_how_to_run_them(name):
     assert f"python examples/{name}" in (EXAMPLES / name).read_text(encoding="utf-8")
 

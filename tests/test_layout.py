@@ -162,12 +162,13 @@ def test_the_core_chooses_a_leg_kind_in_its_dispatch_files_only():
 
 def test_each_per_kind_table_holds_every_kind_of_the_core():
     from paradyn import _core, sizing
+    from paradyn.calibrate import geometry
     from paradyn.export import mjcf
     from paradyn.io import config_writer
     from paradyn.viz import drawing, report
 
     for table in (mjcf.LEG_BODIES, config_writer.LEG_KEYS, sizing.BUCKLING_LENGTH, report.LEG_RESOLVED, report.LEG_DERIVED,
-                  drawing.LEG_DRAWINGS):
+                  drawing.LEG_DRAWINGS, geometry.LEG_GEOMETRY):
         assert set(table) == set(_core.LEG_KINDS)
 
 

@@ -10,7 +10,8 @@ import sys
 
 from .. import __version__
 from ..errors import ParadynError
-from . import animate, draw, excite, export_mjcf, fk, identify, report, run, simulate, size, study, workspace
+from . import (animate, calibrate, calibration_poses, draw, excite, export_mjcf, fk, identify, report, run, simulate, size,
+               study, workspace)
 from .common import EPILOG, FORMATTER, Parser, UsageError
 
 _DESCRIPTION = """\
@@ -38,7 +39,8 @@ examples/: gough_stewart.toml, tricept.toml, hexaglide.toml,
 pus3_paper_leg.toml).
 """
 
-_COMMANDS = (run, fk, workspace, simulate, size, excite, identify, report, draw, animate, export_mjcf, study)  # in the order of the help
+_COMMANDS = (run, fk, workspace, simulate, size, excite, identify, calibration_poses, calibrate, report, draw, animate,
+             export_mjcf, study)  # in the order of the help
 
 
 def main(argv=None) -> int:

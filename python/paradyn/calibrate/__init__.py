@@ -1,0 +1,26 @@
+"""The robot as built: its geometry calibrated from measured poses
+(docs/calibration.md).
+
+- :class:`Geometry`: each leg kind's geometric parameters, as the config
+  holds them, and the robot a set of values makes;
+- :func:`calibrate`: from measured strokes and poses to the calibrated
+  geometry, with its standard deviations and what the measurements cannot
+  determine (the implicit-loop method, Wampler, Hollerbach and Arai 1995);
+- :func:`calibration_poses`: poses that determine the parameters well;
+- :func:`accuracy`: the forward kinematics' pose error on validation poses.
+"""
+
+from .calibration import Calibration, calibrate
+from .fit import Noise
+from .geometry import Geometry
+from .measurements import PoseMeasurements, read_pose_measurements, write_pose_measurements
+
+__all__ = [
+    "Calibration",
+    "Geometry",
+    "Noise",
+    "PoseMeasurements",
+    "calibrate",
+    "read_pose_measurements",
+    "write_pose_measurements",
+]
