@@ -93,7 +93,11 @@ class _Pipe:
         return json.loads(message)
 
 
-def load_page(url, *, chromium=None, width=1200, height=3000):
+WEBGL = ("--use-angle=swiftshader", "--enable-unsafe-swiftshader")
+"""Flags for a page that draws with WebGL: Chromium's software renderer."""
+
+
+def load_page(url, *, chromium=None, width=1200, height=3000, flags=(), settle=0.0):
     """Open `url` in headless Chromium, wait for its load event and inspect it.
 
     Parameters
@@ -104,6 +108,11 @@ def load_page(url, *, chromium=None, width=1200, height=3000):
         The executable; :func:`find_chromium` by default.
     width, height : int
         The window, in CSS pixels.
+    flags : sequence of str
+        More command-line flags (:data:`WEBGL`).
+    settle : float
+        Seconds to wait after the load event before looking (a page that
+        draws what a server sends it later).
 
     Returns
     -------
@@ -123,7 +132,7 @@ def load_page(url, *, chromium=None, width=1200, height=3000):
     with tempfile.TemporaryDirectory() as profile:
         # Its own process group, so that its helper processes end with it.
         process = subprocess.Popen(
-            [chromium, *_FLAGS, f"--user-data-dir={profile}", f"--window-size={width},{height}"],
+            [chromium, *_FLAGS, *flags, f"--user-data-dir={profile}", f"--window-size={width},{height}"],
             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
             pass_fds=(3, 4), preexec_fn=child_fds, start_new_session=True,
         )
@@ -131,7 +140,7 @@ def load_page(url, *, chromium=None, width=1200, height=3000):
         os.close(from_browser_write)
         pipe = _Pipe(to_browser_write, from_browser_read)
         try:
-            return _inspect(pipe, url, width, height)
+            return _inspect(pipe, url, width, height, settle)
         finally:
             with contextlib.suppress(OSError, EOFError, TimeoutError):
                 pipe.send("Browser.close", timeout=5.0)
@@ -151,7 +160,7 @@ def _above_4(fd):
     return copy
 
 
-def _inspect(pipe, url, width, height):
+def _inspect(pipe, url, width, height, settle):
     target = pipe.send("Target.createTarget", {"url": "about:blank"})["targetId"]
     session = pipe.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
     for domain in ("Page", "Runtime", "Log", "Network"):
@@ -161,6 +170,7 @@ def _inspect(pipe, url, width, height):
     pipe.events.clear()
     pipe.send("Page.navigate", {"url": url}, session=session)
     pipe.wait_for("Page.loadEventFired")
+    time.sleep(settle)
 
     def evaluate(expression):
         return pipe.send("Runtime.evaluate", {"expression": expression, "returnByValue": True},

@@ -171,6 +171,24 @@ def resolve_limits(robot=None, **given) -> Limits:
         raise ConfigError(str(error)) from None
 
 
+def _limit_leg(limit, legs, leg):
+    """The leg a limit's record names (none for the platform's tilt)."""
+    return None if limit == "platform_tilt_max" else legs[leg]
+
+
+def broken_limits(limits: Limits, legs, results) -> list[str]:
+    """One line per limit `results` break (evaluated with ``limits=limits``),
+    and leg: ``limits.stroke_max = 0.4 m exceeded by leg B: stroke 0.41 m``,
+    the worst value."""
+    lines = []
+    for limit, leg, _, _, _, _, worst_value in results.limit_report.records():
+        what, unit, _ = _WORDING[limit]
+        name = _limit_leg(limit, legs, leg)
+        lines.append(f"limits.{limit} = {getattr(limits, limit):g} {unit} exceeded"
+                     + (f" by leg {name}" if name else "") + f": {what} {worst_value:.6g} {unit}")
+    return lines
+
+
 def _where(t, index, leg):
     return f"t = {t:.6g} s (sample {index})" + (f", leg {leg}" if leg else "")
 
@@ -197,7 +215,7 @@ class LimitMonitor:
         self._times = {}  # sample -> t, for the first and worst samples
 
     def _leg(self, limit, leg):
-        return None if limit == "platform_tilt_max" else self._legs[leg]
+        return _limit_leg(limit, self._legs, leg)
 
     def update(self, results, offset: int = 0) -> np.ndarray:
         """Fold one chunk's results (evaluated with ``limits=``) in; return

@@ -11,7 +11,7 @@ import sys
 from .. import __version__
 from ..errors import ParadynError
 from . import (animate, calibrate, calibration_poses, draw, excite, export_mjcf, fk, identify, report, run, simulate, size,
-               study, workspace)
+               study, view, workspace)
 from .common import EPILOG, FORMATTER, Parser, UsageError
 
 _DESCRIPTION = """\
@@ -39,8 +39,8 @@ examples/: gough_stewart.toml, tricept.toml, hexaglide.toml,
 pus3_paper_leg.toml).
 """
 
-_COMMANDS = (run, fk, workspace, simulate, size, excite, identify, calibration_poses, calibrate, report, draw, animate,
-             export_mjcf, study)  # in the order of the help
+_COMMANDS = (run, view, fk, workspace, simulate, size, excite, identify, calibration_poses, calibrate, report, draw,
+             animate, export_mjcf, study)  # in the order of the help
 
 
 def main(argv=None) -> int:
