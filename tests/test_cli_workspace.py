@@ -263,6 +263,9 @@ def test_workspace_of_the_three_coordinate_presets(capsys, tmp_path, preset, sli
     ("tricept.toml", ("--z-range", "0.8", "1.2"), "--z-range: this robot has no mapped coordinate z"),
     ("paper.toml", ("--position", "z=0.8"),
      "--position: a map varies 3 coordinates; this leaves 2 (alpha1, alpha2) of z, alpha1, alpha2"),
+    ("gough_stewart.toml", ("--position", "z=1050"),
+     "--position z = 1050 m is 1748 times the robot's size (0.6 m) from home: a position in mm? The unit is m "
+     "(1050 mm is 1.05 m)"),
 ])
 def test_workspace_option_errors_write_nothing(capsys, tmp_path, config, extra, fragment):
     out_dir = tmp_path / "out"

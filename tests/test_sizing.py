@@ -320,6 +320,30 @@ def test_a_bad_actuator_value_is_a_one_line_error_naming_its_key(change, message
     assert re.fullmatch(rf"robot\.toml: {message}.*", str(info.value)), str(info.value)
 
 
+@pytest.mark.parametrize(("change", "own", "message"), [
+    ({"supply_pressure": 210.0}, {}, r"actuator\.supply_pressure = 210 Pa is below 1 bar: a pressure in bar or MPa\? "
+     r"The config's unit is Pa \(210 bar is 2\.1e\+07 Pa, 210 MPa is 2\.1e\+08 Pa\)"),
+    ({"bulk_modulus": 1400.0}, {}, r"actuator\.bulk_modulus = 1400 Pa is below 1 bar"),
+    ({"valve_rated_drop": 35.0}, {}, r"actuator\.valve_rated_drop = 35 Pa is below 1 bar"),
+    ({"bore": 63.0, "rod": 50.0}, {}, r"actuator\.bore = 63 m is larger than the leg \(\d\.\d+ m long\): a diameter "
+     r"in mm\? The config's unit is m \(63 mm is 0\.063 m\)"),
+    ({}, {"bore": 50.0, "rod": 40.0}, r"leg\.B\.actuator\.bore = 50 m is larger than the leg \(1\.5 m long\)"),
+])
+def test_a_value_far_outside_the_robot_s_scale_names_the_unit_slip(change, own, message):
+    # mm typed for m, bar for Pa: the sizing would otherwise go on, with a 63 m cylinder.
+    document = translating_platform(100.0, (0.04, 0.05, 0.063))
+    for leg in document["leg"]:
+        del leg["actuator"]
+    document["actuator"] |= change
+    if own:
+        document["leg"][1]["actuator"] = own
+    config = paradyn.config_from_document(document)
+    robot = paradyn.Robot.from_config(config)
+    results = robot.run(MotionSource(config.trajectory, robot).whole())
+    with pytest.raises(paradyn.ConfigError, match=rf"^{message}"):
+        sizing.size_legs(robot, config, [results])
+
+
 @pytest.mark.parametrize(("own", "table", "message"), [
     ({"bore": 0.05, "rod": 0.06}, {}, r"leg\.B\.actuator\.rod: must be below the bore \(0\.05 m\), got 0\.06"),
     ({"bore": 0.02}, {"rod": 0.025}, r"leg\.B\.actuator\.bore: must be above the rod \(0\.025 m\), got 0\.02"),

@@ -30,6 +30,7 @@ from .actuator import SIZE_IT, Actuator
 from .arrays import thread_count
 from .errors import ConfigError, PoseError, from_status
 from .schema import LEGS
+from .unit_slips import diameter_slip, pressure_slip
 
 ISO_3320_BORES = tuple(mm / 1000 for mm in (8, 10, 12, 16, 20, 25, 32, 40, 50, 63, 80, 90, 100, 110, 125, 140,
                                             160, 180, 200, 220, 250, 280, 320, 360, 400, 450, 500))
@@ -298,6 +299,31 @@ def choose_cylinder(actuator, own, demand, leg="A"):
                       f"over {demand.buckling_length:.4g} m (raise actuator.supply_pressure)")
 
 
+def _refuse_unit_slips(robot, config, owns, needs):
+    """A ConfigError for a value far outside the robot's scale (:mod:`paradyn.unit_slips`):
+    a pressure below a bar, a bore or rod wider than the leg is long."""
+    actuator = config.actuator
+    pressures = [("actuator.supply_pressure", actuator.supply_pressure), ("actuator.bulk_modulus", actuator.bulk_modulus)]
+    if actuator.valve_pressure is not None:
+        pressures.append(("actuator.valve_pressure", actuator.valve_pressure))
+    own_tables = [None] * len(owns) if config.mechanism is None else [leg.actuator for leg in config.mechanism.legs]
+    for leg, own, own_table, demand in zip(robot.legs, owns, own_tables, needs):
+        def key(name):
+            return f"leg.{leg}.actuator.{name}" if getattr(own_table, name, None) is not None else f"actuator.{name}"
+
+        pressures.append((key("valve_rated_drop"), own.valve_rated_drop))
+        reach = max(demand.buckling_length, robot.model.characteristic_length)
+        for name in ("bore", "rod"):
+            value = getattr(own, name)
+            problem = None if value == SIZE_IT else diameter_slip(key(name), value, reach)
+            if problem:
+                raise ConfigError(problem)
+    for name, value in pressures:
+        problem = pressure_slip(name, value)
+        if problem:
+            raise ConfigError(problem)
+
+
 def _time_mean(runs, values):
     """The mean over the motions' total time of per-sample `values` (one
     array per run), by the trapezoidal rule; the plain mean if no time passes."""
@@ -339,6 +365,7 @@ def size_legs(robot, config, runs, *, labels=None, threads=None) -> Sizing:
     actuator, limits = config.actuator, config.limits
     p_s, p_r = actuator.supply_pressure, actuator.return_pressure
     owns, needs = leg_actuators(config), demands(robot, runs, limits)
+    _refuse_unit_slips(robot, config, owns, needs)
     picked = [choose_cylinder(actuator, own, demand, leg) for leg, own, demand in zip(robot.legs, owns, needs)]
     cylinders = [_cylinder(circle_area(bore), circle_area(bore) - circle_area(rod), own.dead_volume_cap,
                            own.dead_volume_rod, demand) for (bore, rod, _), own, demand in zip(picked, owns, needs)]

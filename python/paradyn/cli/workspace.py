@@ -9,6 +9,7 @@ import time
 import numpy as np
 
 from ..errors import ParadynError
+from ..unit_slips import position_slip
 from ..io.workspace_csv import write_workspace_csv
 from ..viz.workspace_plots import over_orientations, save_workspace_plots
 from ..workspace import PRESCAN_POINTS, default_slices, grid_axes, line_at_home, slice_maps, workspace_map
@@ -161,6 +162,11 @@ def _fixed_coordinates(robot, args):
         chosen, kinds = {}, revolute if len(names) > 3 else []
     fixed = {j: float(robot.home[j]) for j in kinds}
     fixed.update({j: _to_si(robot.joint_types[j], value) for j, value in chosen.items()})
+    for j in chosen if args.position is not None else ():
+        problem = position_slip(f"--position {names[j]}", fixed[j], float(robot.home[j]),
+                                robot.model.characteristic_length)
+        if problem:
+            raise ParadynError(problem)
     mapped = [j for j in range(len(names)) if j not in fixed]
     if len(mapped) != 3:
         option = ("--orientation" if args.orientation is not None else "--position" if args.position is not None
