@@ -3,10 +3,12 @@
 import contextlib
 import io
 import pathlib
+import tomllib
 
 import numpy as np
 import pytest
 
+import paradyn
 from paradyn.cli import main
 from paradyn.io.results_csv import read_results_csv
 from paradyn.io.workspace_csv import WORKSPACE_COLUMNS, workspace_columns
@@ -50,7 +52,29 @@ def test_fk_lists_every_assembly_mode(capsys, tmp_path):
                                 "alpha2", "(deg)", "reachable", "certified", "measure"]
     first = lines[3].split()
     assert first[:4] == ["1", "0.762199", "0.064678", "-0.171094"] and first[6:8] == ["yes", "yes"]
-    assert len(lines) == 3 + 8
+    assert_each_unreachable_mode_says_why(lines[3:11], lines[11:], paradyn.Robot(), DESIGN_LIMITS)
+
+
+def assert_each_unreachable_mode_says_why(table, reasons, robot, limits_text):
+    """After the table, each unreachable mode and the limits it breaks, checked
+    against the model's own values at the mode's pose."""
+    limits = paradyn.Limits(**tomllib.loads(limits_text)["limits"])
+    unreachable = [row.split()[0] for row in table if row.split()[-3] == "no"]
+    assert unreachable and [line.split()[1] for line in reasons if line.startswith("mode")] == unreachable
+    k = len(robot.coordinates)
+    for line in reasons:
+        if line.startswith("mode"):
+            mode = int(line.split()[1])
+            q = np.array([float(x) for x in table[mode - 1].split()[1:1 + k]])
+            one = robot.evaluate_one(q, np.zeros(k), np.zeros(k))
+            continue
+        limit, _, rest = line.strip().partition(" = ")
+        key = limit.removeprefix("limits.")
+        assert key in ("stroke_max", "stroke_min", "hooke_angle_max", "ball_angle_max", "platform_tilt_max"), line
+        measured = {"stroke_max": one.stroke, "stroke_min": -one.stroke, "hooke_angle_max": one.hooke_angle,
+                    "ball_angle_max": one.ball_angle, "platform_tilt_max": one.platform_tilt}[key]
+        bound = getattr(limits, key) * (-1 if key == "stroke_min" else 1)
+        assert np.max(measured) > bound  # the limit named is broken there (to the table's 6 digits)
 
 
 def test_fk_from_a_start_pose_is_newton(capsys):
@@ -95,7 +119,7 @@ def test_fk_proves_the_modes_of_any_member_with_three_coordinates(capsys):
     assert lines[2].split() == ["mode", "rx", "(rad)", "ry", "(rad)", "tube", "(m)", "rx", "(deg)", "ry", "(deg)",
                                 "reachable", "certified", "measure"]
     assert lines[3].split()[:4] == ["1", "0.035571", "0.048183", "0.995864"] and lines[3].split()[6:8] == ["yes", "yes"]
-    assert len(lines) == 3 + 8
+    assert all(line.startswith(("mode ", "  limits.", "  singular")) for line in lines[11:])
 
 
 def test_fk_searches_the_modes_of_a_six_coordinate_member(capsys):
@@ -272,3 +296,11 @@ def test_workspace_option_errors_write_nothing(capsys, tmp_path, config, extra, 
     assert_one_line_error(*run(capsys, "workspace", EXAMPLES / config, "--out", out_dir, *FAMILY_GRID, *extra),
                           fragment)
     assert not out_dir.exists()
+
+
+def test_fk_says_which_strokes_are_past_the_limits(capsys):
+    code, out, err = run(capsys, "fk", 2, 0.1, 0.1, 0.1, 0.1, -0.1, EXAMPLES / "gough_stewart.toml")
+    assert code == 0 and err == ""
+    assert out.splitlines()[1] == ("no mode is reachable: stroke_A = 2 m above limits.stroke_max = 0.4 m, "
+                                   "stroke_F = -0.1 m below limits.stroke_min = 0 m")
+    assert not any(line.startswith("mode ") and "not reachable" in line for line in out.splitlines())

@@ -21,7 +21,7 @@ import numpy as np
 from . import _core
 from .arrays import vectors
 from .errors import MotionError, PoseError
-from .limits import resolve_limits
+from .limits import broken_limits, resolve_limits
 
 ASSEMBLY_SEARCH_STARTS = _core.ASSEMBLY_SEARCH_STARTS
 """Newton starts of the assembly-mode search of members with more than
@@ -50,6 +50,11 @@ class AssemblyModeSet:
         search by Newton starts.
     reachable : ndarray of bool, shape (M,)
         Not singular and within the joint limits.
+    why_not : tuple of tuple of str
+        Why each mode is not reachable: the limits it breaks, with the legs
+        and the worst value (``limits.ball_angle_max = 0.5 rad exceeded by
+        leg C: ball joint angle 0.587 rad``), or that it is singular; none
+        for a reachable one.
     measure : ndarray, shape (M,)
         The singularity measure there (the larger of the Jacobian's and the
         legs'; ``inf``: singular).
@@ -90,6 +95,7 @@ class AssemblyModeSet:
     residual: np.ndarray
     certified: np.ndarray
     reachable: np.ndarray
+    why_not: tuple
     measure: np.ndarray
     jacobian_cond: np.ndarray
     method: str
@@ -181,7 +187,8 @@ def assembly_modes(robot, strokes, *, stroke_min=None, stroke_max=None, hooke_an
     exhausted = bool(interval and out["exhausted"] and out["bounded"])
     return AssemblyModeSet(
         coordinates=robot.coordinates, q=q, residual=out["residual"], certified=out["certified"],
-        reachable=measures["within_limits"], measure=measure,
+        reachable=measures["within_limits"], why_not=_why_not(robot, q, measures["within_limits"], measure, limits),
+        measure=measure,
         jacobian_cond=np.where(measures["status"] == 0, measures["jacobian_cond"], np.inf), method=method,
         complete=bool(exhausted and out["undecided"] == 0), exhausted=exhausted,
         undecided=int(out["undecided"]) if interval else 0, boxes=int(out["boxes"]) if interval else 0,
@@ -189,3 +196,19 @@ def assembly_modes(robot, strokes, *, stroke_min=None, stroke_max=None, hooke_an
         hits=np.zeros(len(q), dtype=np.int32) if interval else out["hits"],
         bounded=bool(out["bounded"] if interval else out["box_proven"]), full=bool(not interval and out["full"]),
     )
+
+
+def _why_not(robot, q, reachable, measure, limits):
+    """Each mode's reason not to be reachable (:attr:`AssemblyModeSet.why_not`)."""
+    condition = robot.model.singularity_condition
+    reasons = []
+    for pose, ok, value in zip(q, reachable, measure):
+        if ok:
+            reasons.append(())
+        elif not value <= condition:
+            reasons.append((f"singular: measure {value:.3g} above limits.singularity_condition {condition:g}",))
+        else:
+            at_rest = np.zeros((1, len(pose)))
+            one = robot.evaluate(pose[None], at_rest, at_rest, limits=limits, check=False)
+            reasons.append(tuple(broken_limits(limits, robot.legs, one)))
+    return tuple(reasons)

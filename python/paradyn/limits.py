@@ -178,14 +178,25 @@ def _limit_leg(limit, legs, leg):
 
 def broken_limits(limits: Limits, legs, results) -> list[str]:
     """One line per limit `results` break (evaluated with ``limits=limits``),
-    and leg: ``limits.stroke_max = 0.4 m exceeded by leg B: stroke 0.41 m``,
-    the worst value."""
+    the legs that break it and the worst value: ``limits.stroke_max = 0.4 m
+    exceeded by leg B: stroke 0.41 m``, ``... by legs A, B: stroke up to 0.45
+    m (leg B)``."""
+    worst = {}  # limit -> [(value, leg name)], in the report's order
+    for limit, leg, _, _, _, _, value in results.limit_report.records():
+        worst.setdefault(limit, []).append((value, _limit_leg(limit, legs, leg)))
     lines = []
-    for limit, leg, _, _, _, _, worst_value in results.limit_report.records():
-        what, unit, _ = _WORDING[limit]
-        name = _limit_leg(limit, legs, leg)
-        lines.append(f"limits.{limit} = {getattr(limits, limit):g} {unit} exceeded"
-                     + (f" by leg {name}" if name else "") + f": {what} {worst_value:.6g} {unit}")
+    for limit, breaks in worst.items():
+        what, unit, side = _WORDING[limit]
+        value, leg = (min if side == "below" else max)(breaks, key=lambda b: b[0])
+        head = f"limits.{limit} = {getattr(limits, limit):g} {unit} exceeded"
+        if leg is None:
+            lines.append(f"{head}: {what} {value:.6g} {unit}")
+        elif len(breaks) == 1:
+            lines.append(f"{head} by leg {leg}: {what} {value:.6g} {unit}")
+        else:
+            extreme = "down to" if side == "below" else "up to"
+            lines.append(f"{head} by legs {', '.join(name for _, name in breaks)}: {what} {extreme} {value:.6g} "
+                         f"{unit} (leg {leg})")
     return lines
 
 

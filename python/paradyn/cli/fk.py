@@ -94,6 +94,9 @@ def run_fk(args) -> int:
     modes = assembly_modes(robot, strokes, starts=args.starts,
                            **{k: v for k, v in limits.items() if k != "force_max"})
     print(heading)
+    past = _past_stroke_limits(legs, strokes, limits)
+    if past:
+        print(f"no mode is reachable: {past}")
     proven = modes.method == "interval"
     if proven and not modes.bounded:
         print("not searched: the passive chain's prismatic axes can line up, so no bound on its coordinates follows")
@@ -117,7 +120,20 @@ def run_fk(args) -> int:
           f"{int(modes.reachable.sum())} reachable within the joint limits:")
     print(_pose_table(robot, modes.q, modes.reachable, modes.measure,
                       certified=modes.certified if proven else None, hits=None if proven else modes.hits))
+    if not past:
+        for k, reasons in enumerate(modes.why_not):
+            if reasons:
+                print(f"mode {k + 1} not reachable:" + "".join(f"\n  {reason}" for reason in reasons))
     return 0
+
+
+def _past_stroke_limits(legs, strokes, limits):
+    """The legs whose strokes are past limits.stroke_min or stroke_max, as a phrase ("" if none)."""
+    low, high = limits["stroke_min"], limits["stroke_max"]
+    past = [f"stroke_{leg} = {s:g} m {'below limits.stroke_min' if s < low else 'above limits.stroke_max'} = "
+            f"{low if s < low else high:g} m" for leg, s in zip(legs, strokes)
+            if (low is not None and s < low) or (high is not None and s > high)]
+    return ", ".join(past)
 
 
 def _domain(robot):
