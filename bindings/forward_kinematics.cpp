@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <nanobind/nanobind.h>
+#include <nanobind/eigen/dense.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/string.h>
 
@@ -233,6 +234,16 @@ void bind_forward_kinematics(nb::module_& m) {
         "threads"_a = 0, "Coordinate rates and accelerations of N samples; dict of qd, qdd (N, k), status (N,).");
   m.def("measure_poses_batch", &measure_poses_batch, "model"_a, "q"_a, "limits"_a, "statics"_a, "threads"_a = 0,
         "Workspace measures of N poses; dict of arrays with a leading axis of N.");
+  m.def(
+      "stroke_problem",
+      [](const Model& model, const Eigen::VectorXd& strokes) -> nb::object {
+        const StrokeProblem problem = stroke_problem(model, strokes);
+        if (problem.leg < 0) return nb::none();
+        return nb::make_tuple(problem.leg, problem.what);
+      },
+      "model"_a, "strokes"_a,
+      "None, or (leg, why) of the first leg whose stroke (one per leg) it cannot take: 'is not a finite number', "
+      "'shortens the leg to -0.5 m, ...'.");
   m.def("describe_status", [](int code) { return std::string(describe(static_cast<Status>(code))); }, "code"_a,
         "One line of English for a status code of the batch functions.");
   m.attr("STATUS_SINGULAR_HOOKE_JOINT") = static_cast<int>(Status::singular_hooke_joint);

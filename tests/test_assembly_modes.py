@@ -156,5 +156,5 @@ def test_bad_calls(gough_stewart):
         paradyn.assembly_modes(robot, np.zeros(6), starts=0)
     with pytest.raises(MotionError, match=r"strokes: expected shape \(6,\)"):
         paradyn.assembly_modes(robot, np.zeros(3))
-    with pytest.raises(PoseError, match=r"strokes \(nan, 0, 0, 0, 0, 0\) m: stroke NaN"):
+    with pytest.raises(PoseError, match=r"strokes \(nan, 0, 0, 0, 0, 0\) m: stroke_A = nan m is not a finite number"):
         paradyn.assembly_modes(robot, [np.nan, 0, 0, 0, 0, 0])

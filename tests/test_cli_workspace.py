@@ -100,7 +100,9 @@ def test_fk_unreachable_strokes(capsys):
 @pytest.mark.parametrize("argv, fragment", [
     (("fk", "abc", 0, 0), "STROKE 1: expected a number, got 'abc'"),
     (("fk", "inf", 0, 0), "expected a finite number"),
-    (("fk", -2, 0, 0), "strokes (-2, 0, 0) m: stroke NaN, infinite, or shortening a leg to zero"),
+    (("fk", -2, 0, 0), "strokes (-2, 0, 0) m: stroke_A = -2 m shortens the leg to -0.5 m, its closed_length 1.5 m "
+                       "plus the stroke"),
+    (("fk", 0, 0, -1.6), "strokes (0, 0, -1.6) m: stroke_C = -1.6 m shortens the leg to -0.1 m"),
     (("fk", 5, 0, 0, "--from", 0.75, 0, 0), "forward kinematics did not converge"),
     (("fk", 0, 0, 0, "missing.toml"), "missing.toml"),
     (("fk", 0, 0), "STROKE: expected 3 strokes, one per leg A, B, C; got 2"),

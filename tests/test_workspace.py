@@ -88,10 +88,13 @@ def test_threads_do_not_change_the_results(rng, paper_robot):
 def test_forward_kinematics_failures_are_one_line_pose_errors(paper_robot):
     with pytest.raises(PoseError, match=r"sample 1: strokes \(5, 0, 0\) m: forward kinematics did not converge"):
         paradyn.forward_kinematics(paper_robot, [[0, 0, 0], [5, 0, 0]])
-    with pytest.raises(PoseError, match=r"^strokes \(nan, 0, 0\) m: stroke NaN"):
+    with pytest.raises(PoseError, match=r"^strokes \(nan, 0, 0\) m: stroke_A = nan m is not a finite number$"):
         paradyn.forward_kinematics(paper_robot, [np.nan, 0, 0])
-    with pytest.raises(PoseError, match="shortening a leg to zero"):
-        paradyn.forward_kinematics(paper_robot, [-1.5, 0, 0])
+    with pytest.raises(PoseError, match=r"stroke_B = -1\.5 m shortens the leg to 0 m, its closed_length 1\.5 m plus "
+                                        r"the stroke$"):
+        paradyn.forward_kinematics(paper_robot, [0, -1.5, 0])
+    with pytest.raises(PoseError, match=r"stroke_C = -1\.6 m shortens the leg to -0\.1 m"):
+        paradyn.assembly_modes(paper_robot, [0, 0, -1.6])
     with pytest.raises(MotionError, match="strokes: expected shape"):
         paradyn.forward_kinematics(paper_robot, [0, 0])
     with pytest.raises(MotionError, match="real numbers"):
@@ -153,7 +156,7 @@ def test_reachable_flags_follow_the_joint_limits(paper_robot):
 def test_unreachable_and_invalid_strokes(paper_robot):
     none = paradyn.assembly_modes(paper_robot, [5.0, 0.0, 0.0])
     assert none.q.shape == (0, 3) and none.complete
-    with pytest.raises(PoseError, match="stroke NaN"):
+    with pytest.raises(PoseError, match="is not a finite number"):
         paradyn.assembly_modes(paper_robot, [np.nan, 0.0, 0.0])
     with pytest.raises(MotionError, match=r"expected shape \(3,\)"):
         paradyn.assembly_modes(paper_robot, np.zeros((2, 3)))

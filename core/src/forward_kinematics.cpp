@@ -20,13 +20,17 @@ double wrap_angle(double angle) {
   return wrapped == -pi ? pi : wrapped;
 }
 
-bool valid_strokes(const Model& model, VectorRef strokes) {
-  if (strokes.size() != model.legs() || !strokes.allFinite()) return false;
-  for (int i = 0; i < model.legs(); ++i) {
+StrokeProblem stroke_problem(const Model& model, VectorRef strokes) {
+  for (int i = 0; i < std::min<int>(model.legs(), static_cast<int>(strokes.size())); ++i) {
+    if (!std::isfinite(strokes(i))) return {i, "is not a finite number"};
     const bool valid = legs::visit(model.leg(i), [&](const auto& kind) { return legs::valid_stroke(kind, strokes(i)); });
-    if (!valid) return false;
+    if (!valid) return {i, legs::visit(model.leg(i), [&](const auto& kind) { return legs::stroke_problem(kind, strokes(i)); })};
   }
-  return true;
+  return {};
+}
+
+bool valid_strokes(const Model& model, VectorRef strokes) {
+  return strokes.size() == model.legs() && stroke_problem(model, strokes).leg < 0;
 }
 
 VecX wrap_coordinates(const Model& model, VectorRef q) {

@@ -115,6 +115,21 @@ TEST(ForwardKinematics, SaysWhatHappened) {
   EXPECT_GT(at_singular.measure, model.singularity_condition());
 }
 
+TEST(ForwardKinematics, NamesTheLegWhoseStrokeItCannotTake) {
+  const Model model;
+  const double closed = std::get<UpsLeg>(model.leg(0).type).closed_length;  // 1.5 m
+  EXPECT_EQ(stroke_problem(model, Vec3(0.1, -0.2, 0.3)).leg, -1);
+  EXPECT_EQ(stroke_problem(model, Vec3(0.1, -0.2, 0.3)).what, "");
+  const StrokeProblem nan = stroke_problem(model, Vec3(0.0, NAN, -2.0 * closed));
+  EXPECT_EQ(nan.leg, 1);
+  EXPECT_EQ(nan.what, "is not a finite number");
+  const StrokeProblem short_leg = stroke_problem(model, Vec3(0.0, 0.0, -closed - 0.1));
+  EXPECT_EQ(short_leg.leg, 2);
+  EXPECT_EQ(short_leg.what, "shortens the leg to -0.1 m, its closed_length 1.5 m plus the stroke");
+  EXPECT_FALSE(valid_strokes(model, Vec3(0.0, 0.0, -closed)));
+  EXPECT_TRUE(valid_strokes(model, Vec3(0.0, 0.0, -closed + 1e-9)));
+}
+
 TEST(ForwardKinematics, CountsTrialPosesTheLegsCannotTake) {
   // From a start far to one side of the Hexaglide, the full Newton step
   // overshoots where the rods cannot reach; each such trial is counted.

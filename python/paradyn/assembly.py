@@ -21,6 +21,7 @@ import numpy as np
 from . import _core
 from .arrays import vectors
 from .errors import MotionError, PoseError
+from .forward import stroke_problem
 from .limits import broken_limits, resolve_limits
 
 ASSEMBLY_SEARCH_STARTS = _core.ASSEMBLY_SEARCH_STARTS
@@ -149,7 +150,8 @@ def assembly_modes(robot, strokes, *, stroke_min=None, stroke_max=None, hooke_an
     Raises
     ------
     PoseError
-        For invalid strokes (NaN, infinite, or a UPS leg no longer than zero).
+        For strokes a leg cannot take (NaN, infinite, or a UPS leg no longer
+        than zero), naming the first such leg and why.
     MotionError
         For strokes of the wrong shape.
     ValueError
@@ -171,6 +173,9 @@ def assembly_modes(robot, strokes, *, stroke_min=None, stroke_max=None, hooke_an
             raise ValueError(f"{name}: expected a positive integer, got {value!r}")
     limits = resolve_limits(robot, stroke_min=stroke_min, stroke_max=stroke_max, hooke_angle_max=hooke_angle_max,
                             ball_angle_max=ball_angle_max, platform_tilt_max=platform_tilt_max)
+    problem = stroke_problem(robot, strokes[0])
+    if problem:
+        raise PoseError(f"strokes ({', '.join(f'{x:.6g}' for x in strokes[0])}) m: {problem}")
     try:
         if method == "interval":
             out = _core.assembly_modes(robot.model, strokes, float(min_width), int(max_boxes))

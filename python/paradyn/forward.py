@@ -56,6 +56,18 @@ class ForwardSolution:
     rejected_trials: np.ndarray
 
 
+def stroke_problem(robot, strokes):
+    """Why `robot` cannot take `strokes` (one per leg), naming the first leg
+    that cannot: ``stroke_A = -1.5 m shortens the leg to -0.5 m, its
+    closed_length 1 m plus the stroke``; None when it can (the core's rule
+    of each leg kind)."""
+    problem = _core.stroke_problem(robot.model, np.asarray(strokes, dtype=np.float64))
+    if problem is None:
+        return None
+    leg, why = problem
+    return f"stroke_{robot.legs[leg]} = {float(strokes[leg]):g} m {why}"
+
+
 def forward_kinematics(robot, strokes, q0=None, *, continuation=False, tolerance=1e-13, max_iterations=30,
                        threads=None, check=True) -> ForwardSolution:
     """The coordinates of given actuator strokes, by Newton's method.
@@ -122,6 +134,9 @@ def forward_kinematics(robot, strokes, q0=None, *, continuation=False, tolerance
         s = int(failed[0])
         where = "" if single else f"sample {s}: "
         what = _core.describe_status(int(out["status"][s]))
+        problem = stroke_problem(robot, strokes[s])
+        if problem:
+            raise PoseError(f"{where}strokes ({', '.join(f'{x:.6g}' for x in strokes[s])}) m: {problem}")
         if singular[s]:
             state = "converged at a singular pose" if out["converged"][s] else "stopped at a singular pose"
             raise SingularityError(f"{where}strokes ({', '.join(f'{x:.6g}' for x in strokes[s])}) m: {state}: "

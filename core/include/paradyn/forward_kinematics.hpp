@@ -4,6 +4,8 @@
 // functions invert it.
 #pragma once
 
+#include <string>
+
 #include "paradyn/data.hpp"
 #include "paradyn/model.hpp"
 
@@ -19,6 +21,15 @@ VecX wrap_coordinates(const Model& model, VectorRef q);
 // Strokes the legs can take: one per leg, finite, and no UPS leg shortened
 // to zero or less.
 bool valid_strokes(const Model& model, VectorRef strokes);
+
+// The first leg of `strokes` (one per leg) whose stroke it cannot take and
+// why ("is not a finite number", "shortens the leg to -0.5 m, ..."); leg -1
+// and "" when every one is valid.
+struct StrokeProblem {
+  int leg = -1;
+  std::string what;
+};
+StrokeProblem stroke_problem(const Model& model, VectorRef strokes);
 
 struct NewtonOptions {
   int max_iterations = 30;

@@ -126,6 +126,8 @@ inline Status singular_status(const PusLeg& pus, const Data& data, int i) {
 
 inline bool valid_stroke(const PusLeg&, double) { return true; }
 
+inline std::string stroke_problem(const PusLeg&, double) { return ""; }  // every stroke is valid
+
 template <typename T, typename Lift>
 StrokeSphere<T> stroke_sphere(const PusLeg& pus, const Leg& leg, double stroke, const Lift& lift) {
   const T s = lift(stroke);

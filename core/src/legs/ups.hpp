@@ -3,6 +3,8 @@
 // the core; dispatch.hpp reaches it.
 #pragma once
 
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 #include "../condition.hpp"
@@ -108,6 +110,14 @@ inline Status singular_status(const UpsLeg&, const Data&, int) { return Status::
 
 // A stroke the leg can take: one that leaves it a length.
 inline bool valid_stroke(const UpsLeg& ups, double stroke) { return stroke + ups.closed_length > 0.0; }
+
+// Why the leg cannot take a stroke (valid_stroke false), for messages.
+inline std::string stroke_problem(const UpsLeg& ups, double stroke) {
+  std::ostringstream out;
+  out << std::setprecision(6) << "shortens the leg to " << ups.closed_length + stroke << " m, its closed_length "
+      << ups.closed_length << " m plus the stroke";
+  return out.str();
+}
 
 template <typename T, typename Lift>
 StrokeSphere<T> stroke_sphere(const UpsLeg& ups, const Leg& leg, double stroke, const Lift& lift) {
