@@ -1,6 +1,7 @@
 """paradyn run's checks at every sample: reactions.csv, joint limits (error and
 warn), the singularity threshold, chunked runs, determinism and interrupts."""
 
+import pathlib
 import subprocess
 import sys
 
@@ -170,3 +171,20 @@ def test_large_run_in_bounded_memory(tmp_path):
     assert peak_mb < 450, peak_mb
     with open(tmp_path / "out" / "results.csv", "rb") as file:
         assert sum(1 for _ in file) == 300001
+
+
+def test_a_reaction_zero_by_construction_is_a_sentence_not_rows_of_zeros(tmp_path, capsys):
+    # The Gough-Stewart's passive chain is a choice of frames with massless
+    # bodies: it carries nothing, and its round-off is not printed as values.
+    config = pathlib.Path(__file__).resolve().parent.parent / "examples" / "gough_stewart.toml"
+    code, out, _ = run(capsys, "run", config, "--reactions", "--out", tmp_path)
+    assert code == 0
+    lines = out.splitlines()
+    assert not any(line.startswith("peak |chain joint") for line in lines)
+    assert ("zero along the motion (below 1e-09 of the peak force, round-off): chain joint force (x, y, z, yaw, "
+            "pitch, roll); chain joint moment (x, y, z, yaw, pitch, roll)") in lines
+    hooke = next(line for line in lines if line.startswith("peak |Hooke joint moment|")).split()[4:-2]
+    robot = paradyn.Robot.from_config(config)
+    peaks = np.abs(read_results_csv(tmp_path / "reactions.csv")["hooke_moment_A_x"])  # small, not zero
+    assert float(hooke[0]) > 0 and peaks.max() > 0 and len(hooke) == len(robot.legs)
+    assert "0.00" not in hooke

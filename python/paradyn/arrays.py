@@ -167,3 +167,15 @@ def thread_count(threads) -> int:
     if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
         raise ValueError(f"threads: expected a positive integer, got {threads!r}")
     return threads
+
+
+ROUND_OFF = 1e-9
+"""Of a run's peak actuator force: a reaction whose peak is below it is zero
+by construction (a massless passive chain; a joint free about the only axis
+a load could act on), its values the arithmetic's round-off."""
+
+
+def negligible(peak, force_scale) -> bool:
+    """Whether a reaction's `peak` (N or N m) is round-off beside the peak
+    actuator force `force_scale` (N; at least 1 N counts)."""
+    return float(peak) <= ROUND_OFF * max(float(force_scale), 1.0)

@@ -11,6 +11,9 @@ the plots, so once it is replaced it holds this run's results.
 import dataclasses
 import sys
 
+import numpy as np
+
+from ..arrays import ROUND_OFF, negligible
 from ..errors import LimitError, ParadynError, PoseError
 from ..io.results_csv import reaction_keys
 from ..runner import run_to_folder
@@ -209,18 +212,28 @@ def reactions_table(peaks, robot):
     paper's leg D by its joints' names)."""
     rows = [("joint", *(f"leg {leg}" for leg in robot.legs), "unit")]
     leg_keys, chain_keys = reaction_keys(robot.is_paper)[:5], reaction_keys(robot.is_paper)[5:]
+    scale = float(np.max(peaks["force"]))
+    zero = []  # what is zero by construction along the motion: a sentence, not rows of 0.00
     for key in leg_keys:
         joint, unit = _JOINTS[key]
-        rows.append((f"peak |{joint}|", *(_fixed(v, 2) for v in peaks[key]), unit))
+        if all(negligible(v, scale) for v in peaks[key]):
+            zero.append(joint)
+            continue
+        rows.append((f"peak |{joint}|", *(_reaction(v) for v in peaks[key]), unit))
     blank = ("",) * (len(robot.legs) - 1)
     for key in chain_keys:
         joint, unit = _JOINTS[key]
-        if robot.is_paper:
-            rows.append((f"peak |{joint}| (leg D)", _fixed(peaks[key], 2), *blank, unit))
-        else:
-            for j, name in enumerate(robot.coordinates):
-                rows.append((f"peak |{joint}| ({name})", _fixed(peaks[key][j], 2), *blank, unit))
-    return table_text(rows)
+        values = [peaks[key]] if robot.is_paper else list(peaks[key])
+        names = ["leg D"] if robot.is_paper else list(robot.coordinates)
+        kept = [(name, v) for name, v in zip(names, values) if not negligible(v, scale)]
+        if len(kept) < len(names):
+            zero.append(f"{joint} ({', '.join(n for n, v in zip(names, values) if negligible(v, scale))})")
+        rows += [(f"peak |{joint}| ({name})", _reaction(v), *blank, unit) for name, v in kept]
+    text = table_text(rows)
+    if zero:
+        text += (f"\nzero along the motion (below {ROUND_OFF:g} of the peak force, round-off): "
+                 + "; ".join(zero))
+    return text
 
 
 def table_text(rows):
@@ -231,6 +244,11 @@ def table_text(rows):
                   for j, (cell, width) in enumerate(zip(row, widths))).rstrip()
         for row in rows
     )
+
+
+def _reaction(value):
+    """A reaction's peak: two decimals, or two significant digits below 0.005 (not a 0.00 that is not zero)."""
+    return _fixed(value, 2) if abs(value) >= 0.005 else f"{float(value):.2g}"
 
 
 def _fixed(value, digits):

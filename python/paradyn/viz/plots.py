@@ -147,6 +147,8 @@ def save_reactions_plot(results, out_dir, *, title=None):
     """
     import numpy as np
 
+    from ..arrays import negligible
+
     figure = new_figure(11.0, 7.5)
     axes = figure.subplots(2, 2, sharex=True)
     t = results["t"]
@@ -166,13 +168,18 @@ def save_reactions_plot(results, out_dir, *, title=None):
         (axes[1, 0], chain_forces, "N", f"Reaction forces at the joints of {chain}"),
         (axes[1, 1], chain_moments, "N m", f"Reaction moments at the joints of {chain}"),
     )
+    scale = float(np.max(np.abs(results["force"])))
     for ax, reactions, unit, heading in panels:
+        zero = []  # zero by construction (round-off): said, not plotted
         for key, joint, style in reactions:
             if isinstance(key, tuple):  # one joint of the passive chain
                 key, joint_index = key
                 magnitude = np.linalg.norm(results[key][:, joint_index], axis=-1)
             else:
                 magnitude = np.linalg.norm(results[key], axis=-1)
+            if negligible(magnitude.max(), scale):
+                zero.append(joint)
+                continue
             if magnitude.ndim == 1:  # a passive joint: one line
                 ax.plot(t, magnitude, color="0.2", linestyle=style, linewidth=1.6, label=joint)
                 continue
@@ -184,7 +191,15 @@ def save_reactions_plot(results, out_dir, *, title=None):
         ax.set_ylabel(f"magnitude ({unit})")
         ax.set_title(heading)
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize="x-small", ncol=1 if ax in axes[1] else 3)
+        if zero:
+            empty = len(zero) == len(reactions)
+            ax.text(0.5, 0.5 if empty else 0.04, "zero along the motion (round-off):\n" + ", ".join(zero),
+                    transform=ax.transAxes, ha="center", va="center" if empty else "bottom", fontsize="small",
+                    color="0.35")
+            if empty:
+                ax.set_yticks([])
+        if len(zero) < len(reactions):
+            ax.legend(loc="best", fontsize="x-small", ncol=1 if ax in axes[1] else 3)
     return write_pngs({"reactions.png": png_bytes(figure, title)}, out_dir)[0]
 
 
