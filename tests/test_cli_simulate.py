@@ -1,6 +1,8 @@
 """Tests of ``paradyn simulate``: its files, its table, the options of the
 controllers, and bad input."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -26,8 +28,12 @@ def short_config(tmp_path):
     return path
 
 
-def table_row(out, label):
-    return next(line for line in out.splitlines() if line.startswith(label))
+def table_cell(out, quantity, run_label):
+    """The printed table's value of `quantity` (its row) for the run `run_label` (its column)."""
+    rows = [re.split(r"\s{2,}", line.strip()) for line in out.splitlines()]
+    header = next(row for row in rows if row[0] == "tracking error")
+    row = next(row for row in rows if row[0] == quantity)
+    return float(row[header.index(run_label)])
 
 
 def test_simulate_writes_the_runs_and_their_errors(capsys, tmp_path, short_config):
@@ -50,9 +56,11 @@ def test_simulate_writes_the_runs_and_their_errors(capsys, tmp_path, short_confi
                       - motion.q).max(axis=0)
     assert (ct_error < 1e-4).all() and (pd_error > 100 * ct_error).all()
     # The table prints the same largest errors, in mm and degrees.
-    cells = table_row(out, "computed torque").split()
-    assert float(cells[2]) == pytest.approx(1e3 * ct_error[0], rel=1e-2)
-    assert float(cells[3]) == pytest.approx(np.degrees(ct_error[1]), rel=1e-2)
+    assert table_cell(out, "max |e_z| (mm)", "computed torque") == pytest.approx(1e3 * ct_error[0], rel=1e-2)
+    assert table_cell(out, "max |e_alpha1| (deg)", "computed torque") == pytest.approx(np.degrees(ct_error[1]),
+                                                                                       rel=1e-2)
+    assert table_cell(out, "max |e_alpha2| (deg)", "stroke PD") == pytest.approx(np.degrees(pd_error[2]), rel=1e-2)
+    assert max(len(line) for line in out.splitlines()[1:-1]) <= 100  # a terminal's width
     assert out.splitlines()[-1].startswith(f"wrote {out_dir / 'simulation.csv'}")
 
 
@@ -62,7 +70,7 @@ def test_a_wrong_payload_worsens_computed_torque(capsys, tmp_path, short_config)
         code, out, err = run(capsys, "simulate", short_config, "--out", tmp_path / str(payload), "--rate", 500,
                              "--controller", "computed_torque", "--payload", payload)
         assert code == 0, err
-        errors.append(float(table_row(out, "computed torque").split()[2]))
+        errors.append(table_cell(out, "max |e_z| (mm)", "computed torque"))
     assert errors[1] > 100 * errors[0]
     assert "the controllers' payload x1.5" in out
 

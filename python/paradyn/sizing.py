@@ -27,7 +27,7 @@ import numpy as np
 
 from . import _core
 from .actuator import SIZE_IT, Actuator
-from .arrays import thread_count
+from .arrays import ROUND_OFF, thread_count
 from .errors import ConfigError, PoseError, from_status
 from .schema import LEGS
 from .unit_slips import diameter_slip, pressure_slip
@@ -112,7 +112,8 @@ class LegSizing:
     peak_hydraulic_power, mean_hydraulic_power : float
         ``(p_s - p_r)`` times the supply flow (W).
     peak_mechanical_power, mean_mechanical_power : float
-        Largest ``|f v|`` and the mean of ``f v`` (W).
+        Largest ``|f v|`` and the mean of ``f v`` (W; 0 when it is round-off
+        beside the peak).
     valve_flow : float
         The rated flow (at ``valve_rated_drop``) of the smallest valve that
         passes the peak cap flow with ``p_v`` across it (m^3/s).
@@ -324,6 +325,12 @@ def _refuse_unit_slips(robot, config, owns, needs):
             raise ConfigError(problem)
 
 
+def _net(mean, peak):
+    """A mean power, 0 when it is round-off beside the peak (a motion that
+    returns to its start gives back what it took)."""
+    return 0.0 if abs(mean) <= ROUND_OFF * float(peak) else mean
+
+
 def _time_mean(runs, values):
     """The mean over the motions' total time of per-sample `values` (one
     array per run), by the trapezoidal rule; the plain mean if no time passes."""
@@ -400,7 +407,7 @@ def size_legs(robot, config, runs, *, labels=None, threads=None) -> Sizing:
             peak_hydraulic_power=(p_s - p_r) * float(max(f.max() for f in drawn)),
             mean_hydraulic_power=(p_s - p_r) * _time_mean(runs, drawn),
             peak_mechanical_power=float(max(np.abs(p).max() for p in power)),
-            mean_mechanical_power=_time_mean(runs, power),
+            mean_mechanical_power=_net(_time_mean(runs, power), max(np.abs(p).max() for p in power)),
             valve_flow=a1 * peak_speed * math.sqrt(own.valve_rated_drop / actuator.valve_pressure_used),
             valve_rated_flow=own.valve_rated_flow, dead_volume_cap=own.dead_volume_cap,
             dead_volume_rod=own.dead_volume_rod,

@@ -145,19 +145,21 @@ def _write_csv(out, reference, simulations):
 
 
 def _table(reference, simulations, robot):
-    """Each run's largest and RMS error per coordinate, and peak |force|."""
+    """Each run's largest and RMS error per coordinate, and peak |force|: a
+    row per quantity, a column per run (as wide for six coordinates as for three)."""
     units = [error_unit(kind) for kind in robot.joint_types]
-    header = ["run", *(f"max |e_{name}| ({unit})" for name, (_, unit) in zip(robot.coordinates, units)),
-              *(f"rms e_{name} ({unit})" for name, (_, unit) in zip(robot.coordinates, units)), "peak |force| (N)"]
-    rows = [header]
+    scale = np.array([s for s, _ in units])
+    columns = {}
     for run, sim in simulations.items():
         error = sim.q - reference.q[:len(sim.t)]
-        scale = np.array([s for s, _ in units])
-        peak = np.abs(error).max(axis=0) * scale
-        rms = np.sqrt((error**2).mean(axis=0)) * scale
-        rows.append([RUN_LABELS[run], *(_g(v) for v in peak), *(_g(v) for v in rms),
-                     f"{np.abs(sim.force).max():.2f}"])
-    widths = [max(len(row[c]) for row in rows) for c in range(len(header))]
+        columns[RUN_LABELS[run]] = (np.abs(error).max(axis=0) * scale, np.sqrt((error**2).mean(axis=0)) * scale,
+                                    np.abs(sim.force).max())
+    rows = [["tracking error", *columns]]
+    for statistic, which in (("max |e_{}|", 0), ("rms e_{}", 1)):
+        for j, (name, (_, unit)) in enumerate(zip(robot.coordinates, units)):
+            rows.append([f"{statistic.format(name)} ({unit})", *(_g(values[which][j]) for values in columns.values())])
+    rows.append(["peak |force| (N)", *(f"{values[2]:.2f}" for values in columns.values())])
+    widths = [max(len(row[c]) for row in rows) for c in range(len(rows[0]))]
     return "\n".join("  ".join(cell.rjust(w) if c else cell.ljust(w) for c, (cell, w) in enumerate(zip(row, widths)))
                      .rstrip() for row in rows)
 
