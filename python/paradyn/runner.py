@@ -54,7 +54,8 @@ class MotionSource:
             amplitudes = {f"{name}_amplitude": trajectory.amplitudes.get(name, 0.0) for name in names}
             self._cosine = Cosine(home=home, names=names, period=trajectory.period, **amplitudes)
             self.samples = trajectory.samples
-            self.description = "motion of eq. (5)"
+            # The paper's name for the paper's robot; another member's in its own words.
+            self.description = "motion of eq. (5)" if robot.is_paper else "cosine motion about home"
 
     def whole(self) -> Motion:
         """Every sample at once."""

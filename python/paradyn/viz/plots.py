@@ -29,12 +29,13 @@ _MARKED_SAMPLES = 60  # up to this many samples, a marker shows each one
 
 # Results key -> (what is plotted, its symbol, unit).
 _QUANTITIES = {
-    "power": ("Power", "$p_{32}$", "W"),
-    "force": ("Force", "$f_{32}$", "N"),
-    "stroke": ("Stroke", r"$\lambda_{32}$", "m"),
-    "stroke_rate": ("Stroke rate", "$v_{32}$", "m/s"),
-    "stroke_accel": ("Stroke acceleration", r"$\gamma_{32}$", "m/s$^2$"),
+    "power": ("Power", "$p_{32}$", "$p$", "W"),
+    "force": ("Force", "$f_{32}$", "$f$", "N"),
+    "stroke": ("Stroke", r"$\lambda_{32}$", r"$\lambda$", "m"),
+    "stroke_rate": ("Stroke rate", "$v_{32}$", r"$\dot\lambda$", "m/s"),
+    "stroke_accel": ("Stroke acceleration", r"$\gamma_{32}$", r"$\ddot\lambda$", "m/s$^2$"),
 }
+"""Output -> its name, the paper's symbol (its robot only), a member's, its unit."""
 
 
 def plot_power(results, ax=None, *, legs=None):
@@ -209,7 +210,8 @@ def _plot_legs(results, key, ax, legs):
         import matplotlib.pyplot as plt
 
         ax = plt.figure(layout="constrained").subplots()
-    quantity, symbol, unit = _QUANTITIES[key]
+    quantity, paper_symbol, symbol, unit = _QUANTITIES[key]
+    symbol = paper_symbol if "lambda_D" in results else symbol  # the paper's notation for the paper's robot
     names = results.legs
     legs = list(names) if legs is None else [legs] if isinstance(legs, str) else list(legs)
     t = results["t"]
