@@ -198,3 +198,24 @@ def test_the_figures_refuse_a_map_of_two_coordinates(tmp_path):
                                          r"\(z, alpha1\)$"):
         save_workspace_plots(grid, [grid], grid, tmp_path)
     assert not list(tmp_path.iterdir())
+
+
+def test_the_singularity_measure_s_colours_span_the_values_mapped(presets):
+    # The Gough-Stewart's measure varies from 1.1 to 1.3 over its workspace:
+    # on a fixed 1-to-10 log scale every slice would be one colour.
+    from paradyn.viz.workspace_plots import jacobian_cond_figure
+    from paradyn.workspace import slice_maps
+
+    from paradyn.limits import LIMIT_KEYS
+
+    robot = presets["gough_stewart"]
+    config = paradyn.load_config(EXAMPLES / "gough_stewart.toml")
+    limits = {key: getattr(config.limits, key) for key in LIMIT_KEYS}  # the preset's, as paradyn workspace takes them
+    at_home = {j: float(robot.home[j]) for j in (3, 4, 5)}  # the orientation, as paradyn workspace maps it
+    grid = paradyn.workspace_map(robot, *grid_axes(robot, at_home, points=(5, 9), **limits), statics=False, **limits)
+    slices = slice_maps(robot, grid, default_slices(grid)[:2], points=21, **limits)
+    figure = jacobian_cond_figure(slices)[0]  # (figure, axes)
+    norm = next(c.norm for ax in figure.axes for c in ax.collections if hasattr(c, "norm"))
+    shown = np.concatenate([s.jacobian_cond[s.reachable] for s in slices])
+    assert norm.vmin == pytest.approx(shown.min()) and norm.vmax == pytest.approx(shown.max())
+    assert type(norm).__name__ == "Normalize"  # less than a decade: linear

@@ -156,16 +156,23 @@ def _finite_range(slices, values):
 
 
 def jacobian_cond_figure(slices, title=None):
-    """The singularity measure of ``J`` over the workspace in each slice (log scale)."""
-    from matplotlib.colors import LogNorm
+    """The singularity measure of ``J`` over the workspace in each slice, on
+    the scale of its values there (up to 1e3): a log scale when they span a
+    decade or more, else a linear one (1.18 to 1.29 would be one colour of a
+    1-to-10 log scale)."""
+    from matplotlib.colors import LogNorm, Normalize
 
     def values(s):
         return s.jacobian_cond
 
-    _, top = _finite_range(slices, values)
-    norm = LogNorm(vmin=1.0, vmax=max(min(top, 1e3), 10.0))
-    ticks = [t for t in (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000) if t <= norm.vmax]
-    return _slices_figure(slices, values, "viridis", norm, "singularity measure of $J$ (log scale)",
+    low, top = _finite_range(slices, values)
+    low, top = max(low, 1.0), min(top, 1e3)
+    top = max(top, low * (1.0 + 1e-6))  # one value everywhere: still a scale
+    if top < 10.0 * low:
+        return _slices_figure(slices, values, "viridis", Normalize(low, top), "singularity measure of $J$",
+                              title or "Workspace slices: singularity measure of the Jacobian")
+    ticks = [t for t in (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000) if low <= t <= top]
+    return _slices_figure(slices, values, "viridis", LogNorm(low, top), "singularity measure of $J$ (log scale)",
                           title or "Workspace slices: singularity measure of the Jacobian", ticks)
 
 
