@@ -113,3 +113,17 @@ def test_bad_options_are_one_line(capsys, tmp_path, argv, fragment):
     assert code == 2 and out == "" and err.startswith("paradyn: error: ") and err.count("\n") == 1
     assert fragment in err, err
     assert not (tmp_path / "out").exists()
+
+
+def test_a_symmetric_log_axis_has_no_ticks_crowding_its_linear_band():
+    from matplotlib.figure import Figure
+
+    from paradyn.viz.simulation_plots import _decade_ticks
+
+    ax = Figure().subplots()
+    ax.plot([0, 1, 2], [3e-4, -6.2, 1.0])
+    ax.set_yscale("symlog", linthresh=3e-4)
+    _decade_ticks(ax, 3e-4, 6.2)
+    ticks = ax.get_yticks()
+    assert 0.0 in ticks and not any(0 < abs(t) < 3e-3 for t in ticks)  # 10x the band's half-width at least
+    assert max(ticks) >= 1.0 and min(ticks) <= -1.0

@@ -63,6 +63,7 @@ def save_simulation_plots(reference, feed_forward, simulations, joint_types, out
         small = min((p for p in peaks if p > 0), default=0.0)
         if small and max(peaks) > 100 * small:  # runs orders of magnitude apart: each stays readable
             ax.set_yscale("symlog", linthresh=small)
+            _decade_ticks(ax, small, max(peaks))
         _time_axis(ax, reference.t, f"{names[j]} error ({unit})")
     tracking.axes[0].set_title("Tracking error $q - q_{ref}$")
     tracking.axes[0].legend(loc="best", fontsize="small")
@@ -80,6 +81,19 @@ def save_simulation_plots(reference, feed_forward, simulations, joint_types, out
     pngs = {name: png_bytes(figure, title)
             for name, figure in (("tracking.png", tracking), ("simulation_force.png", force))}
     return write_pngs(pngs, out_dir)
+
+
+def _decade_ticks(ax, small, large):
+    """Ticks of a symmetric-log axis at 0 and at every other decade from ten
+    times its linear threshold `small` up to `large`: none inside the
+    narrow linear band, where 10^-4, 0 and -10^-4 would print over one another."""
+    from matplotlib.ticker import FixedLocator, LogFormatterSciNotation, NullLocator
+
+    first, last = int(np.ceil(np.log10(small))) + 1, int(np.ceil(np.log10(large)))
+    decades = 10.0 ** np.arange(first, last + 1, 2 if last - first > 3 else 1)
+    ax.yaxis.set_major_locator(FixedLocator([*(-decades[::-1]), 0.0, *decades]))
+    ax.yaxis.set_major_formatter(LogFormatterSciNotation(linthresh=small))
+    ax.yaxis.set_minor_locator(NullLocator())
 
 
 def _time_axis(ax, t, ylabel):
