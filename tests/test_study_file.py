@@ -272,13 +272,39 @@ def test_the_docs_list_every_objective_as_the_registry_has_it():
 @pytest.mark.parametrize("name, designs", [("paper_sweep.toml", 300), ("paper_optimise.toml", None)])
 def test_the_example_studies_are_valid(name, designs):
     study = load_study(EXAMPLES / "studies" / name)
-    assert study.base == EXAMPLES / "studies" / ".." / "paper.toml"
+    # The sweep maps each design's workspace: within the limits of its base, which the paper's config has none of.
+    base = "paper_with_limits.toml" if "workspace_volume" in study.objectives else "../paper.toml"
+    assert study.base == EXAMPLES / "studies" / base
     assert study.goal == "peak_power" and study.pareto == ("peak_power", "worst_singularity")
     assert study.keys == ("geometry.platform_edge", "geometry.base_radius", "platform.mass")
     if designs is None:
         assert study.optimise.population == 10 and study.sample is None
     else:
         assert len(sample_designs(study)) == designs
+
+
+def test_an_objective_with_one_value_over_every_design_is_a_warning():
+    import types
+
+    from paradyn.study.outcome import constant_objectives
+
+    study = types.SimpleNamespace(objectives=("peak_power", "workspace_volume"),
+                                  unit=lambda name: {"peak_power": "W", "workspace_volume": "m rad^2"}[name])
+    rows = {"peak_power": np.array([8.1, 9.4, np.nan, 12.0]), "workspace_volume": np.array([3.24, 3.24, np.nan, 3.24])}
+    assert constant_objectives(study, rows) == [
+        "objective workspace_volume is 3.24 m rad^2 for all 3 designs measured: it does not change with the "
+        "parameters studied"]
+    assert constant_objectives(study, {**rows, "workspace_volume": np.array([3.24, 3.2, np.nan, 3.24])}) == []
+
+
+def test_the_example_sweep_s_workspace_volume_changes_with_its_designs():
+    # Its base's limits cut the workspace grid (without them every design filled it: 3.24 m rad^2 each).
+    study = load_study(EXAMPLES / "studies" / "paper_sweep.toml")
+    plan = plan_of(study)
+    designs = sample_designs(study)[:6]
+    rows = evaluate_batch(plan, list(range(len(designs))), designs)
+    volume = rows["workspace_volume"][np.isfinite(rows["workspace_volume"])]
+    assert volume.size >= 3 and volume.max() > 1.2 * volume.min() and volume.max() < 3.24
 
 
 def test_a_csv_motion_is_read_once_for_the_workers_and_best_toml_still_finds_it(tmp_path, monkeypatch):

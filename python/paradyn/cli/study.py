@@ -101,6 +101,8 @@ def study_command(args):
         print(f"Pareto front of {' and '.join(study.pareto)}: {len(front)} designs")
     if best is not None:
         print(f"its report: paradyn report {out / 'best.toml'} --out {out / 'best-report'}")
+    for warning in outcome.constant_objectives(study, rows):
+        print(f"paradyn: warning: {warning}", file=sys.stderr)
     print(f"wrote {', '.join(str(path) for path in files)}")
 
 

@@ -50,6 +50,20 @@ def pareto_rows(study, rows) -> np.ndarray:
     return np.array(front, dtype=np.int64)
 
 
+def constant_objectives(study, rows) -> list[str]:
+    """One warning per objective that takes a single value over every design
+    measured (two at least): it measures nothing the parameters change (a
+    workspace_volume over a grid every design fills, without [limits])."""
+    warnings = []
+    for name in study.objectives:
+        values = np.asarray(rows[name], dtype=np.float64)
+        values = values[np.isfinite(values)]
+        if values.size > 1 and values.max() - values.min() <= 1e-12 * max(abs(values.max()), 1.0):
+            warnings.append(f"objective {name} is {values[0]:.6g} {study.unit(name)} for all {values.size} designs "
+                            "measured: it does not change with the parameters studied")
+    return warnings
+
+
 def describe_row(study, rows, row) -> str:
     """``design 12: platform.mass = 2.5, ...; peak_power = 8.1 W, ...`` on one line."""
     values = ", ".join(f"{key} = {rows[key][row]:.6g}" for key in study.keys)
