@@ -447,6 +447,22 @@ def test_python_api_snippets_run(tmp_path, monkeypatch, capsys):
             assert line in printed, line
 
 
+@pytest.mark.parametrize("page", ["control.md", "calibration.md", "errors.md"])
+def test_a_page_s_python_runs_as_pasted(tmp_path, monkeypatch, page):
+    """Its ```python blocks, in order, in one namespace, from a folder that
+    holds examples/ as the repository's root does: none is a fragment."""
+    shutil.copytree(EXAMPLES, tmp_path / "examples")
+    monkeypatch.chdir(tmp_path)
+    blocks = re.findall(r"```python\n(.*?)```", (DOCS / page).read_text(encoding="utf-8"), re.DOTALL)
+    assert blocks
+    namespace = {}
+    for number, block in enumerate(blocks, start=1):
+        try:
+            exec(compile(block, f"{page} block {number}", "exec"), namespace)
+        except Exception as error:  # name the block that failed
+            pytest.fail(f"block {number} of docs/{page}: {type(error).__name__}: {error}\n{block}")
+
+
 # --- every page -------------------------------------------------------------------------------
 
 
