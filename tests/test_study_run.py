@@ -4,6 +4,7 @@ that fails is a row with its reason; a worker killed mid-study and a study
 killed mid-way lose no finished design; the Parquet rows, the progress bar
 and the dashboard address."""
 
+import json
 import os
 import pty
 import signal
@@ -231,6 +232,28 @@ def test_another_study_in_the_folder_is_refused(tmp_path, failing, separate, cap
                  separate.address]) == 2
     assert "holds the results of another study" in capsys.readouterr().err
     assert sorted(path.name for path in (out / "designs.parquet").iterdir()) == before
+
+
+def test_a_changed_study_overwrites_its_folder_on_request(tmp_path, failing, separate, capsys):
+    study, _ = failing
+    out = tmp_path / "out"
+    (tmp_path / "out").mkdir()
+    (out / "notes.txt").write_text("mine")  # not the study's: kept
+    assert main(["study", str(study.label), "--out", str(out), "--quiet", "--scheduler", separate.address]) == 0
+    changed = write_study(tmp_path / "changed", FAILING.replace("max = 200", "max = 100"))
+    capsys.readouterr()
+    assert main(["study", str(changed), "--out", str(out), "--quiet", "--scheduler", separate.address]) == 2
+    assert "--overwrite replaces them" in capsys.readouterr().err
+    assert main(["study", str(changed), "--out", str(out), "--quiet", "--overwrite", "--resume"]) == 2
+    assert "--overwrite and --resume: give one of them" in capsys.readouterr().err
+    assert main(["study", str(changed), "--out", str(out), "--quiet", "--overwrite", "--scheduler",
+                 separate.address]) == 0
+    assert json.loads((out / "study.json").read_text())["fingerprint"] == load_study(changed).fingerprint
+    assert (out / "notes.txt").read_text() == "mine"
+    # and the folder now holds the changed study's rows alone: a resume of it has nothing left to do
+    assert main(["study", str(changed), "--out", str(out), "--quiet", "--resume", "--scheduler",
+                 separate.address]) == 0
+    assert "evaluated 0 designs" in capsys.readouterr().out
 
 
 def test_an_unreachable_scheduler_is_one_line_and_nothing_is_written(tmp_path, failing, capsys):

@@ -39,7 +39,8 @@ written into the output folder (--out DIR; default: the study file's
   pareto.csv        the Pareto front of the study's two pareto objectives
   objective.png     the goal (or first objective) over each parameter
   pareto.png        the front
-An interrupted study keeps every finished batch; --resume continues it.
+An interrupted study keeps every finished batch; --resume continues it, --overwrite
+starts it again (as a changed study must).
 Needs dask, distributed and pyarrow: pip install "paradyn[study]".
 """
 
@@ -58,6 +59,8 @@ def add_command(commands):
                        help=f"designs per task (default: about four tasks per worker, at most {MAX_BATCH})")
     study.add_argument("--resume", action="store_true",
                        help="continue the study in the output folder: evaluate only the designs not yet there")
+    study.add_argument("--overwrite", action="store_true",
+                       help="replace the results of an earlier run (of this study or another) in the output folder")
     study.add_argument("--quiet", action="store_true", help="no progress bar nor dashboard address")
     study.set_defaults(command=study_command)
 
@@ -73,6 +76,8 @@ def study_command(args):
         raise ParadynError(f"{study.label}: output {out}: exists and is not a folder")
     if args.workers is not None and args.scheduler is not None:
         raise ParadynError("--workers: only for the LocalCluster, not with --scheduler")
+    if args.overwrite and args.resume:
+        raise ParadynError("--overwrite and --resume: give one of them (replace the earlier results, or continue them)")
 
     # These need the optional dependencies, now known to be there.
     from ..study.evaluate import plan_of
@@ -80,7 +85,9 @@ def study_command(args):
 
     plan = plan_of(study)
     store = Store(out, study.fingerprint, schema_of(plan.columns, study.keys, study.objectives))
-    store.check(args.resume)
+    store.check(args.resume, args.overwrite)
+    if args.overwrite:
+        store.clear(OUTCOME_FILES)
     earlier = store.read() if args.resume else {}
     run = _run(args, study, plan, store, earlier)
     rows = store.read()
@@ -145,6 +152,10 @@ def _run(args, study, plan, store, earlier):
                 progress.close()
             searched = f"{study.sample.method} sample of {len(values)} designs"
         return _Run(searched, workers, connected - started, time.perf_counter() - connected)
+
+
+OUTCOME_FILES = ("best.toml", "pareto.csv", "objective.png", "pareto.png")
+"""What a study writes beside its rows (and --overwrite removes)."""
 
 
 def _write_outcome(study, rows, out, store):

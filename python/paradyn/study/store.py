@@ -57,11 +57,14 @@ class Store:
         self._schema = schema
         self._next = 0
 
-    def check(self, resume: bool):
+    def check(self, resume: bool, overwrite: bool = False):
         """Raise ParadynError, naming the folder, when it holds results this
         run must not add to: another study's, or with `resume` False an
-        earlier run's of this one."""
+        earlier run's of this one; with `overwrite`, a study's results are
+        to be replaced (:meth:`clear`), anything else still refused."""
         manifest = self.folder / MANIFEST
+        if overwrite and manifest.exists():
+            return
         if not manifest.exists():
             if self._part_files():
                 raise ParadynError(f"{self.folder}: holds {DESIGNS} without {MANIFEST}: not a study's output")
@@ -72,10 +75,21 @@ class Store:
             raise ParadynError(f"{manifest}: cannot read: {error}") from None
         if recorded.get("fingerprint") != self._fingerprint or recorded.get("columns") != self._schema.names:
             raise ParadynError(f"{self.folder}: holds the results of another study (or of this study file "
-                               "before its study or base config changed): remove it or give another --out")
+                               "before its study or base config changed): --overwrite replaces them; or give "
+                               "another --out")
         if not resume and self._part_files():
             raise ParadynError(f"{self.folder}: holds the results of an earlier run of this study: --resume "
-                               "continues it; or remove the folder")
+                               "continues it, --overwrite starts again")
+
+    def clear(self, outcome_files=()):
+        """Remove an earlier study's results from the folder: its rows, its
+        manifest and `outcome_files` (names); nothing else the folder holds."""
+        for path in self._part_files():
+            path.unlink()
+        for leftover in self.parts.glob(".part-*") if self.parts.exists() else ():
+            leftover.unlink()
+        for name in (MANIFEST, *outcome_files):
+            (self.folder / name).unlink(missing_ok=True)
 
     def create(self):
         """Create the folder and its manifest; remove what a killed run left half-written."""
