@@ -26,9 +26,10 @@ from chromium_page import find_chromium, load_page
 
 EXAMPLES = pathlib.Path(__file__).resolve().parent.parent / "examples"
 MEMBERS = ("paper", "gough_stewart", "tricept", "hexaglide", "pus3_paper_leg")
-SECTIONS = ("Robot parameters", "3-D view", "Motion", "Strokes, stroke rates and accelerations",
-            "Actuator forces", "Joint reactions (Newton–Euler)", "Peaks", "Singularity measure",
-            "Workspace slice through the motion", "Joint limits", "Verification")
+SECTIONS = ("The answer", "3-D view", "Motion", "Strokes, stroke rates and accelerations",
+            "Joint reactions (Newton–Euler)", "Peaks", "Singularity measure",
+            "Workspace slice through the motion", "Joint limits", "Verification", "Robot parameters")
+"""In this order: the answer first, the parameters last."""
 
 
 def config_of(name):
@@ -76,6 +77,8 @@ def test_report_is_one_self_contained_file(member):
     assert text.startswith("<!DOCTYPE html>")
     for heading in SECTIONS:
         assert f"<h2>{html.escape(heading)}</h2>" in text, heading
+    positions = [text.index(f"<h2>{html.escape(heading)}</h2>") for heading in SECTIONS]
+    assert positions == sorted(positions)
     powers = "Actuator powers (the paper's Figs. 3–5)" if member.name == "paper" else "Actuator powers"
     assert f"<h2>{html.escape(powers)}</h2>" in text
     assert "<script" not in text and "<link" not in text and "@import" not in text
@@ -326,3 +329,22 @@ def test_report_loads_in_a_browser_without_errors(member, tmp_path):
         assert shot.width <= 1200  # no table wider than the window
         pixels = np.asarray(shot.convert("L"))
     assert (pixels < 128).mean() > 0.01  # text and plots, not a blank page
+
+
+def test_the_report_leads_with_the_answer(member):
+    text = section(member.text, "The answer")
+    results = member.results
+    for i, leg in enumerate(member.robot.legs):
+        peak = np.abs(results.force[:, i]).max()
+        assert f"<td>{leg}</td><td class=\"num\">{peak:.2f}</td>" in text, leg
+    measure = np.maximum(results.jacobian_cond, results.leg_cond.max(axis=1)).max()
+    assert f"Largest singularity measure {measure:.4g}" in text
+    limited = member.setup.config.limits.checked
+    assert ("within the joint limits the config sets" in text) == limited
+    assert ("sets no joint limit" in text) == (not limited)
+
+
+def test_the_parameters_come_last_folded_and_without_unset_actuator_keys(member, config_report):
+    text = section(member.text, "Robot parameters")
+    assert text.lstrip().startswith("<details>")
+    assert "actuator.bore" not in text and "the [actuator] value" not in text  # no [actuator]: no such row

@@ -111,13 +111,12 @@ def report_html(robot, config, results, reactions, *, title):
         "SI units throughout. "
         f'<a download="results.csv" href="data:text/csv;base64,{_b64(csv_bytes)}">'
         "Download results.csv</a> (every sample, as <code>paradyn run</code> writes it).</p>",
-        _section("Robot parameters", parameters),
+        _section("The answer", _answer(robot, config.limits, results, run_pngs["force.png"])),
         _section("3-D view", _view(robot, results)),
         _section("Motion", _motion_text(robot, config.trajectory, results)
                  + _img(_motion_png(robot, results), "the coordinates with their rates and accelerations")),
         _section("Strokes, stroke rates and accelerations",
                  _img(_strokes_png(results), "strokes, stroke rates and stroke accelerations")),
-        _section("Actuator forces", _img(run_pngs["force.png"], "actuator forces")),
         _section(powers, _img(run_pngs["power.png"], "power of each actuator")),
         _section("Joint reactions (Newton–Euler)",
                  '<p class="note">Magnitudes of the reaction force and moment at each joint; each is '
@@ -129,6 +128,8 @@ def report_html(robot, config, results, reactions, *, title):
         _section("Joint limits", _limits_text(robot, config.limits, results)),
         sizing_report.sizing_section(robot, config, results),
         _section("Verification", _verification(results, reactions)),
+        _section("Robot parameters", "<details><summary>what the config sets and what the model derives from it"
+                 f"</summary>{parameters}</details>"),
     ]
     return ("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
             f"<title>{_e(title)}</title>\n<style>{_STYLE}</style>\n</head>\n<body>\n"
@@ -319,7 +320,9 @@ def _member_parameters(robot, mechanism):
         parts.append((f"Leg {leg.name} ({leg.kind})", rows))
     tables = []
     for heading, rows in parts:
-        cells = "".join(_parameter_row(*row) for row in rows)
+        # What the config sets or the model derives: not a leg's actuator key left to [actuator]'s.
+        cells = "".join(_parameter_row(*row) for row in rows
+                        if not (row[2] is None and row[3] is None and row[1].derived is None))
         tables.append(f"<h3>{_e(heading)}</h3><table><tr><th>key</th><th>value</th><th>unit</th>"
                       f"<th>meaning</th></tr>{cells}</table>")
     derived = (f"<tr><td>L_c</td><td>the singularity measure's length: rms distance of the ball joints from G"
@@ -560,6 +563,36 @@ def _verification(results, reactions):
             "<table><tr><th>check</th><th>largest</th><th>relative to</th><th>relative</th>"
             f"<th>result</th></tr>{''.join(rows)}</table>"
             + _img(_verification_png(results, reactions), "residuals of the three checks against time"))
+
+
+def _answer(robot, limits, results, force_png):
+    """What the report finds, first: the limits honoured or the first sample
+    and leg past one, the worst singularity measure, each actuator's peak
+    force, power and stroke range, and the forces' plot."""
+    active = [name for name in BOUNDS if getattr(limits, name) is not None]
+    if not active:
+        verdict = "<p>The config sets no joint limit: none is checked.</p>"
+    else:
+        warn = dataclasses.replace(limits, on_limit="warn")
+        checked = robot.evaluate(results["q"], results["qd"], results["qdd"], t=results["t"], limits=warn,
+                                 outputs=("force",))
+        monitor = LimitMonitor(warn, robot.legs)
+        monitor.update(checked)
+        broken = monitor.report()
+        verdict = ('<p class="ok">Every sample is within the joint limits the config sets.</p>' if not broken else
+                   "<ul>" + "".join(f'<li class="failed">{_e(line)}</li>' for line in broken) + "</ul>")
+    measure = np.maximum(results["jacobian_cond"], results["leg_cond"].max(axis=1))
+    k = int(np.argmax(measure))
+    rows = "".join(
+        f"<tr><td>{_e(leg)}</td><td class=\"num\">{np.abs(results['force'][:, i]).max():.2f}</td>"
+        f"<td class=\"num\">{np.abs(results['power'][:, i]).max():.3f}</td>"
+        f"<td class=\"num\">{results['stroke'][:, i].min():.4f} … {results['stroke'][:, i].max():.4f}</td></tr>"
+        for i, leg in enumerate(robot.legs))
+    return (verdict
+            + f"<p>Largest singularity measure {measure[k]:.4g} at t = {results['t'][k]:.3f} s (singular above "
+            f"{robot.model.singularity_condition:g}; 1 is isotropic).</p>"
+            "<table><tr><th>actuator</th><th>peak |force| (N)</th><th>peak |power| (W)</th>"
+            f"<th>stroke range (m)</th></tr>{rows}</table>" + _img(force_png, "actuator forces"))
 
 
 def _peaks_table(results):
