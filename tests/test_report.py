@@ -240,6 +240,7 @@ def test_the_workspace_slice_is_the_library_s_through_the_motion(member):
         assert axes[j][0] < q[:, j].min() and q[:, j].max() < axes[j][-1]
         assert (axes[j][0] + axes[j][-1]) / 2 == pytest.approx(q[:, j].mean())
     limits = member.setup.config.limits
+    axes = report.workspace_slices(robot, limits, results)[1]  # the plane as widened to hold the region
     ws = paradyn.workspace_map(robot, *axes, statics=False, stroke_min=limits.stroke_min,
                                stroke_max=limits.stroke_max, hooke_angle_max=limits.hooke_angle_max,
                                ball_angle_max=limits.ball_angle_max, platform_tilt_max=limits.platform_tilt_max)
@@ -348,3 +349,13 @@ def test_the_parameters_come_last_folded_and_without_unset_actuator_keys(member,
     text = section(member.text, "Robot parameters")
     assert text.lstrip().startswith("<details>")
     assert "actuator.bore" not in text and "the [actuator] value" not in text  # no [actuator]: no such row
+
+
+@pytest.mark.parametrize("name", ("gough_stewart", "hexaglide", "pus3_paper_leg"))
+def test_the_workspace_slices_hold_the_reachable_region(name):
+    # Each preset's limits bound its workspace: its slices widen until the region is inside them.
+    setup, _, (results,) = evaluate(config_of(name))
+    ws, axes, across, plane, _ = report.workspace_slices(setup.robot, setup.config.limits, results)
+    assert ws.reachable.any()
+    for j in plane:
+        assert not np.take(ws.reachable, [0, -1], axis=j).any(), setup.robot.coordinates[j]

@@ -180,6 +180,10 @@ def verification(results, reactions):
             for name, (_, scale) in checks.items()}
 
 
+SLICE_WIDENINGS = 4
+"""Times the workspace slices' plane is widened (by 1.6 each) while the reachable region reaches its edge."""
+
+
 def slice_axes(robot, results, points=SLICE_POINTS):
     """The grid of :func:`paradyn.workspace_map` for the workspace slices
     through the motion.
@@ -194,7 +198,8 @@ def slice_axes(robot, results, points=SLICE_POINTS):
     not move); the other two span, around their mean over the motion, twice
     the motion's range, and at least ±0.5 rad (revolute) or ±0.5 L_c
     (prismatic), so that the slices show how far the motion is from the
-    workspace's boundary.
+    workspace's boundary (the report widens them further while the
+    reachable region reaches their edge, :data:`SLICE_WIDENINGS` times at most).
 
     Returns
     -------
@@ -440,9 +445,7 @@ def _singularity(robot, results):
 def _workspace_slice(robot, limits, results):
     """Slices of the workspace map through the motion (:func:`slice_axes`)."""
     names, kinds = robot.coordinates, robot.joint_types
-    axes, across, plane = slice_axes(robot, results)
-    bounds = {key: getattr(limits, key) for key in BOUNDS if key != "force_max"}
-    ws = workspace_map(robot, *axes, statics=False, slice_along=names[across], **bounds)
+    ws, axes, across, plane, bounds = workspace_slices(robot, limits, results)
     units = [_UNITS[kind][0] for kind in kinds]
     checked = ", ".join(f"<code>limits.{key}</code>" for key, value in bounds.items() if value is not None)
     reachable, condition, _ = _slices(ws, across)
@@ -464,6 +467,32 @@ def _workspace_slice(robot, limits, results):
             "det J = 0 (the measure is infinite there; a grid passes beside it).</p>"
             "<table><tr><th>slice</th><th>reachable</th><th>largest measure of J there</th></tr>"
             f"{rows}</table>" + _img(png_bytes(figure, None), "workspace slices through the motion"))
+
+
+def workspace_slices(robot, limits, results):
+    """The report's workspace slices through the motion: the map of
+    :func:`slice_axes`' grid, its plane widened (by 1.6, :data:`SLICE_WIDENINGS`
+    times at most) while the reachable region reaches its edge.
+
+    Returns
+    -------
+    ws, axes, across, plane, bounds
+        The map, its grid, the slice and plane coordinates, the joint limits checked.
+    """
+    axes, across, plane = slice_axes(robot, results)
+    bounds = {key: getattr(limits, key) for key in BOUNDS if key != "force_max"}
+    for _ in range(SLICE_WIDENINGS + 1):
+        ws = workspace_map(robot, *axes, statics=False, slice_along=robot.coordinates[across], **bounds)
+        edges = [np.take(ws.reachable, [0, -1], axis=j).any() for j in plane]
+        if not any(edges):
+            break
+        axes = list(axes)
+        for j, edge in zip(plane, edges):
+            if edge:
+                middle, half = (axes[j][0] + axes[j][-1]) / 2, (axes[j][-1] - axes[j][0]) / 2
+                axes[j] = np.linspace(middle - 1.6 * half, middle + 1.6 * half, len(axes[j]))
+        axes = tuple(axes)
+    return ws, axes, across, plane, bounds
 
 
 def _slices(ws, across):
