@@ -193,3 +193,8 @@ def positive_integer(text):
     if value < 1:
         raise argparse.ArgumentTypeError(f"expected a positive integer, got {value}")
     return value
+
+
+def fixed(value, digits):
+    """`value` with `digits` decimals, and no "-0.00" for a tiny negative number."""
+    return f"{round(float(value), digits) + 0.0:.{digits}f}"

@@ -8,7 +8,7 @@ import numpy as np
 from ..errors import ParadynError
 from ..assembly import ASSEMBLY_SEARCH_STARTS, assembly_modes
 from ..forward import forward_kinematics
-from .common import FORMATTER, finite_number, load, positive_integer
+from .common import FORMATTER, finite_number, fixed, load, positive_integer
 
 _FK_DESCRIPTION = f"""\
 Forward kinematics: the poses of the robot of CONFIG (default: the paper's
@@ -157,10 +157,11 @@ def _pose_table(robot, q, reachable=None, measure=None, *, certified=None, hits=
     if reachable is not None:
         rows[0] += ["reachable", "certified" if hits is None else "hits", "measure"]
     for k, pose in enumerate(q):
-        row = [str(k + 1)] + [f"{x:.6f}" for x in pose] + [f"{math.degrees(pose[j]):.3f}" for j in revolute]
+        row = [str(k + 1)] + [fixed(x, 6) for x in pose] + [fixed(math.degrees(pose[j]), 3) for j in revolute]
         if reachable is not None:
             row += ["yes" if reachable[k] else "no",
                     ("yes" if certified[k] else "no") if hits is None else str(hits[k]), f"{measure[k]:.3g}"]
         rows.append(row)
     widths = [max(len(row[j]) for row in rows) for j in range(len(rows[0]))]
     return "\n".join("  ".join(cell.rjust(w) for cell, w in zip(row, widths)) for row in rows)
+

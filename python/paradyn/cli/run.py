@@ -18,7 +18,7 @@ from ..errors import LimitError, ParadynError, PoseError
 from ..io.results_csv import reaction_keys
 from ..runner import run_to_folder
 from ..viz.plots import save_plots, save_reactions_plot
-from .common import DEFAULT_OUT, EPILOG, FORMATTER, add_config_argument, load, output_folder
+from .common import DEFAULT_OUT, EPILOG, FORMATTER, add_config_argument, fixed, load, output_folder
 
 _RUN_DESCRIPTION = """\
 Evaluate the robot and trajectory of a TOML config file (CONFIG) and write
@@ -184,9 +184,9 @@ def summary_table(peaks, legs):
     for i, leg in enumerate(legs):
         rows.append((
             leg,
-            _fixed(peaks["force"][i], 2),
-            _fixed(peaks["power"][i], 3),
-            f"{_fixed(peaks['stroke_min'][i], 4)} .. {_fixed(peaks['stroke_max'][i], 4)}",
+            fixed(peaks["force"][i], 2),
+            fixed(peaks["power"][i], 3),
+            f"{fixed(peaks['stroke_min'][i], 4)} .. {fixed(peaks['stroke_max'][i], 4)}",
         ))
     return table_text(rows)
 
@@ -248,9 +248,5 @@ def table_text(rows):
 
 def _reaction(value):
     """A reaction's peak: two decimals, or two significant digits below 0.005 (not a 0.00 that is not zero)."""
-    return _fixed(value, 2) if abs(value) >= 0.005 else f"{float(value):.2g}"
+    return fixed(value, 2) if abs(value) >= 0.005 else f"{float(value):.2g}"
 
-
-def _fixed(value, digits):
-    """`value` with `digits` decimals, and no "-0.00" for a tiny negative number."""
-    return f"{round(float(value), digits) + 0.0:.{digits}f}"
