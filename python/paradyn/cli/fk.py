@@ -88,7 +88,7 @@ def run_fk(args) -> int:
         solution = forward_kinematics(robot, strokes, start, check=False)
         print(heading)
         print(f"Newton from ({', '.join(f'{x:g}' for x in start)}): {solution.outcome} in {solution.iterations} "
-              f"iterations, residual {solution.residual:.2g} m, singularity measure {solution.measure:.4g}")
+              f"iterations, residual {_residual(solution.residual)}, singularity measure {solution.measure:.4g}")
         print(_pose_table(robot, [solution.q]))
         return 0
     modes = assembly_modes(robot, strokes, starts=args.starts,
@@ -134,6 +134,12 @@ def _past_stroke_limits(legs, strokes, limits):
             f"{low if s < low else high:g} m" for leg, s in zip(legs, strokes)
             if (low is not None and s < low) or (high is not None and s > high)]
     return ", ".join(past)
+
+
+def _residual(value):
+    """Newton's residual (m): its value, or round-off ("below 1e-12 m", whose digits differ from one build of
+    the core to another)."""
+    return f"{value:.2g} m" if value >= 1e-12 else "below 1e-12 m"
 
 
 def _domain(robot):
