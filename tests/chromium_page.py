@@ -48,6 +48,7 @@ class Page:
     images: list = field(default_factory=list)  # {"src", "complete", "width"} per <img>
     screenshot: bytes = b""  # PNG of the whole page
     title: str = ""
+    element_shots: list = field(default_factory=list)  # PNGs of `element`: after load, then after each action
 
 
 class _Pipe:
@@ -97,7 +98,7 @@ WEBGL = ("--use-angle=swiftshader", "--enable-unsafe-swiftshader")
 """Flags for a page that draws with WebGL: Chromium's software renderer."""
 
 
-def load_page(url, *, chromium=None, width=1200, height=3000, flags=(), settle=0.0):
+def load_page(url, *, chromium=None, width=1200, height=3000, flags=(), settle=0.0, element=None, actions=()):
     """Open `url` in headless Chromium, wait for its load event and inspect it.
 
     Parameters
@@ -112,7 +113,10 @@ def load_page(url, *, chromium=None, width=1200, height=3000, flags=(), settle=0
         More command-line flags (:data:`WEBGL`).
     settle : float
         Seconds to wait after the load event before looking (a page that
-        draws what a server sends it later).
+        draws what a server sends it later), and after each action.
+    element : str, optional
+        A CSS selector: screenshots of it, scrolled into view, after the load
+        and after each of `actions` (JavaScript run in the page).
 
     Returns
     -------
@@ -140,7 +144,7 @@ def load_page(url, *, chromium=None, width=1200, height=3000, flags=(), settle=0
         os.close(from_browser_write)
         pipe = _Pipe(to_browser_write, from_browser_read)
         try:
-            return _inspect(pipe, url, width, height, settle)
+            return _inspect(pipe, url, width, height, settle, element, actions)
         finally:
             with contextlib.suppress(OSError, EOFError, TimeoutError):
                 pipe.send("Browser.close", timeout=5.0)
@@ -160,7 +164,7 @@ def _above_4(fd):
     return copy
 
 
-def _inspect(pipe, url, width, height, settle):
+def _inspect(pipe, url, width, height, settle, element, actions):
     target = pipe.send("Target.createTarget", {"url": "about:blank"})["targetId"]
     session = pipe.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
     for domain in ("Page", "Runtime", "Log", "Network"):
@@ -177,6 +181,20 @@ def _inspect(pipe, url, width, height, settle):
                          session=session)["result"]["value"]
 
     page = Page(title=evaluate("document.title"), images=json.loads(evaluate(_IMAGES)))
+    if element is not None:
+        locate = (f"(() => {{ const e = document.querySelector({json.dumps(element)}); e.scrollIntoView(); "
+                  "const r = e.getBoundingClientRect(); "
+                  "return JSON.stringify([r.x + window.scrollX, r.y + window.scrollY, r.width, r.height]); })()")
+        for action in (None, *actions):
+            if action is not None:
+                evaluate(action)
+                time.sleep(settle)
+            x, y, w, h = json.loads(evaluate(locate))
+            time.sleep(0.5)  # a frame drawn at the new scroll position
+            shot = pipe.send("Page.captureScreenshot", {"format": "png", "clip": {"x": x, "y": y, "width": w,
+                                                                                 "height": h, "scale": 1}},
+                             session=session)
+            page.element_shots.append(base64.b64decode(shot["data"]))
     shot = pipe.send("Page.captureScreenshot", {"format": "png", "captureBeyondViewport": True},
                      session=session)
     page.screenshot = base64.b64decode(shot["data"])

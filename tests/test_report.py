@@ -81,8 +81,11 @@ def test_report_is_one_self_contained_file(member):
     assert positions == sorted(positions)
     powers = "Actuator powers (the paper's Figs. 3–5)" if member.name == "paper" else "Actuator powers"
     assert f"<h2>{html.escape(powers)}</h2>" in text
-    assert "<script" not in text and "<link" not in text and "@import" not in text
-    sources = re.findall(r'(?:src|href)="([^"]*)"', text)
+    # Scripts are the 3-D animation's, inlined (plotly): none fetched, and outside them nothing either.
+    assert not re.search(r"<script[^>]*\bsrc=", text)
+    outside = re.sub(r"<script[^>]*>.*?</script>", "", text, flags=re.S)
+    assert "<link" not in outside and "@import" not in outside
+    sources = re.findall(r'(?:src|href)="([^"]*)"', outside)
     assert sources and all(source.startswith("data:") for source in sources)
     found = images(text)
     assert len(found) == 9
@@ -359,3 +362,27 @@ def test_the_workspace_slices_hold_the_reachable_region(name):
     assert ws.reachable.any()
     for j in plane:
         assert not np.take(ws.reachable, [0, -1], axis=j).any(), setup.robot.coordinates[j]
+
+
+@pytest.mark.skipif(find_chromium() is None, reason="no Chromium to load the report in (apt-get install chromium)")
+def test_the_report_s_3d_animation_draws_and_moves_with_its_slider(tmp_path):
+    from chromium_page import WEBGL
+
+    from paradyn.viz import report_animation
+
+    if not report_animation.plotly_available():
+        pytest.skip("plotly (paradyn[view]) draws the animation")
+    out = tmp_path / "out"
+    assert main(["report", str(EXAMPLES / "gough_stewart.toml"), "--out", str(out)]) == 0
+    text = (out / "report.html").read_text(encoding="utf-8")
+    assert 'id="robot-animation"' in text and "<script src=" not in text  # plotly inlined
+    last = "Plotly.animate('robot-animation', [document.getElementById('robot-animation')._transitionData" \
+           "._frames.slice(-31)[0].name], {mode: 'immediate', frame: {duration: 0, redraw: true}})"
+    page = load_page((out / "report.html").as_uri(), width=1100, height=900, flags=WEBGL, settle=2.0,
+                     element="#robot-animation", actions=(last,))
+    assert all(url.startswith(("file:", "data:", "blob:")) for url in page.requests), page.requests
+    first, moved = (np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.int16)
+                    for png in page.element_shots)
+    background = first[2, 2]
+    assert (np.abs(first - background).sum(axis=2) > 60).mean() > 0.01  # the robot is drawn
+    assert (np.abs(moved - first).sum(axis=2) > 30).mean() > 0.002  # and the slider moved it

@@ -33,7 +33,7 @@ from ..limits import BOUNDS, LimitMonitor
 from ..robot import REACTIONS
 from ..schema import FAMILY, PAPER_ROBOT, keys_in
 from ..workspace import slice_axis, workspace_map
-from . import drawing, plots, sizing_report
+from . import drawing, plots, report_animation, sizing_report
 from .figures import new_figure, png_bytes
 
 VERIFICATION_TOLERANCE = 1e-9
@@ -359,9 +359,15 @@ def _view(robot, results):
     """The drawing of the robot at the sample of the largest actuator force."""
     index = int(np.unravel_index(np.argmax(np.abs(results["force"])), results["force"].shape)[0])
     figure = drawing.robot_figure(robot, results, index, width=_WIDTH + 1.0, height=6.0)
-    return (f"<p>The robot at t = {results['t'][index]:.4g} s, the sample of the largest actuator "
-            "|force|, drawn by <code>paradyn draw</code>; the axes hold the whole motion.</p>"
-            + _img(png_bytes(figure, None), "the robot in 3-D"))
+    still = (f"<p>The robot at t = {results['t'][index]:.4g} s, the sample of the largest actuator "
+             "|force|, drawn by <code>paradyn draw</code>; the axes hold the whole motion.</p>"
+             + _img(png_bytes(figure, None), "the robot in 3-D"))
+    if not report_animation.plotly_available():
+        return still + ('<p class="note">With plotly installed (<code>pip install "paradyn[view]"</code>), the '
+                        "report also holds the robot's motion in 3-D, to turn and play.</p>")
+    return (still + "<p>The motion in 3-D: drag to turn, scroll to zoom, play or scrub it with the slider (legs "
+            f"coloured by their force, as above; {report_animation.FRAMES} samples of the motion).</p>"
+            + report_animation.animation_html(robot, results))
 
 
 def _motion_text(robot, trajectory, results):
