@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 import paradyn
+from paradyn.viz.sizing_report import SIZES_NOTE
 from paradyn import schema, sizing
 from paradyn.actuator import SIZE_IT, Actuator, LegActuator
 from paradyn.cli import main
@@ -112,7 +113,12 @@ def test_paradyn_size_writes_the_worked_example(capsys, tmp_path):
     np.testing.assert_allclose([float(r["mode_1_z"]) for r in frequencies], 1 / math.sqrt(500.0), rtol=1e-12)
     assert min(float(r["frequency_1"]) for r in frequencies) == pytest.approx(expected["lowest natural frequency"],
                                                                               rel=1e-4)
-    assert "bore" in text and "32 (ISO 3320)" in text and "pump: peak flow 37.9 L/min at 21 MPa" in text
+    assert "pump: peak flow 37.9 L/min at 21 MPa" in text and SIZES_NOTE in text
+    bore = next(line for line in text.splitlines() if line.startswith("bore "))
+    assert bore.split()[2:] == ["32"]  # mm, the ISO 3320 size picked for its one leg
+    lines = text.splitlines()
+    table = lines[lines.index(bore) - 1:lines.index(SIZES_NOTE)]
+    assert max(len(line) for line in table) <= 100  # a terminal's width
 
 
 def test_a_bandwidth_near_the_lowest_frequency_is_a_warning(capsys, tmp_path):

@@ -14,7 +14,7 @@ from ..io.sizing_csv import write_frequencies_csv, write_sizing_csv
 from ..limits import LimitMonitor
 from ..sizing import design_warnings, frequency_map, motion_bandwidth, natural_frequencies, size_legs
 from ..viz.sizing_plots import save_sizing_plots
-from ..viz.sizing_report import pump_lines, sizing_rows
+from ..viz.sizing_report import SIZES_NOTE, pump_lines, sizing_rows
 from .common import FORMATTER, add_config_argument, finite_number, load, output_folder, positive_integer
 from .run import table_text
 
@@ -145,6 +145,7 @@ def size_command(args):
     print()
     print(table_text([("", "unit", *(f"leg {leg}" for leg in robot.legs)),
                       *((label, unit, *cells) for label, unit, cells in sizing_rows(sizing))]))
+    print(SIZES_NOTE)
     print()
     for line in pump_lines(sizing):
         print(line)

@@ -16,6 +16,10 @@ from .sizing_plots import plot_lowest_frequency
 _L_PER_MIN = 60_000.0  # m^3/s -> L/min
 
 
+SIZES_NOTE = "bore and rod: the smallest ISO 3320 sizes that hold the motions, but those marked given"
+"""What the bore and rod cells of :func:`sizing_rows` are."""
+
+
 def sizing_rows(sizing):
     """The sizing, one row per quantity, a cell per leg, in the units a
     designer reads (mm, MPa, L/min, kW).
@@ -28,8 +32,8 @@ def sizing_rows(sizing):
     def row(label, unit, get, digits=4):
         return label, unit, [f"{get(leg):.{digits}g}" for leg in sizing.legs]
 
-    def sized(leg, name):
-        return f"{getattr(leg, name) * 1000:g}" + (" (ISO 3320)" if name in leg.sized else " (given)")
+    def sized(leg, name):  # a picked ISO 3320 size plain, a given one marked (SIZES_NOTE)
+        return f"{getattr(leg, name) * 1000:g}" + ("" if name in leg.sized else " given")
 
     return [
         ("bore", "mm", [sized(leg, "bore") for leg in sizing.legs]),
@@ -104,7 +108,7 @@ def sizing_section(robot, config, results):
         "<tr><td>" + html.escape(label) + "</td><td>" + html.escape(unit) + "</td>"
         + "".join(f'<td class="num">{html.escape(cell)}</td>' for cell in cells) + "</tr>"
         for label, unit, cells in sizing_rows(sizing))
-    notes = [*pump_lines(sizing),
+    notes = [SIZES_NOTE, *pump_lines(sizing),
              f"lowest natural frequency on the oil columns: {lowest:.4g} Hz; the motion's bandwidth "
              f"{bandwidth:.4g} Hz (x {config.actuator.bandwidth_factor:g} = {threshold:.4g} Hz)"]
     notes += [f"warning: {line}" for line in design_warnings(sizing, lowest, bandwidth)]
