@@ -29,8 +29,14 @@ StrokeProblem stroke_problem(const Model& model, VectorRef strokes) {
   return {};
 }
 
+// No message built here: forward kinematics asks this of every call, allocation-free.
 bool valid_strokes(const Model& model, VectorRef strokes) {
-  return strokes.size() == model.legs() && stroke_problem(model, strokes).leg < 0;
+  if (strokes.size() != model.legs() || !strokes.allFinite()) return false;
+  for (int i = 0; i < model.legs(); ++i) {
+    const bool valid = legs::visit(model.leg(i), [&](const auto& kind) { return legs::valid_stroke(kind, strokes(i)); });
+    if (!valid) return false;
+  }
+  return true;
 }
 
 VecX wrap_coordinates(const Model& model, VectorRef q) {
