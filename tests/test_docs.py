@@ -426,21 +426,27 @@ def test_notation_md_cpp_names_exist():
 # --- python-api.md ----------------------------------------------------------------------------
 
 
-def test_python_api_snippets_run(tmp_path, monkeypatch, capsys):
-    """Every ```python block, in order, in one namespace, in a temporary folder
-    that holds examples/ as the repository's root does."""
+def run_python_blocks(page, tmp_path, monkeypatch):
+    """Run the ```python blocks of docs/`page`, in order, in one namespace, in
+    a temporary folder that holds examples/ as the repository's root does,
+    failing with the block that fails; return the page's text and the blocks."""
     shutil.copytree(EXAMPLES, tmp_path / "examples")
     monkeypatch.chdir(tmp_path)
-    text = (DOCS / "python-api.md").read_text(encoding="utf-8")
+    text = (DOCS / page).read_text(encoding="utf-8")
     blocks = re.findall(r"```python\n(.*?)```", text, re.DOTALL)
-    assert len(blocks) >= 5
     namespace = {}
     for number, block in enumerate(blocks, start=1):
         try:
-            exec(compile(block, f"python-api.md block {number}", "exec"), namespace)
+            exec(compile(block, f"{page} block {number}", "exec"), namespace)
         except Exception as error:  # name the block that failed
-            pytest.fail(f"block {number} of docs/python-api.md: {type(error).__name__}: {error}\n{block}")
-    # The outputs the page shows are what the snippets print.
+            pytest.fail(f"block {number} of docs/{page}: {type(error).__name__}: {error}\n{block}")
+    return text, blocks
+
+
+def test_python_api_snippets_run(tmp_path, monkeypatch, capsys):
+    """Every block of python-api.md runs, and prints what the page shows."""
+    text, blocks = run_python_blocks("python-api.md", tmp_path, monkeypatch)
+    assert len(blocks) >= 5
     printed = capsys.readouterr().out
     for shown in re.findall(r"```text\n(.*?)```", text, re.DOTALL):
         for line in shown.strip().splitlines():
@@ -449,18 +455,9 @@ def test_python_api_snippets_run(tmp_path, monkeypatch, capsys):
 
 @pytest.mark.parametrize("page", ["control.md", "calibration.md", "errors.md"])
 def test_a_page_s_python_runs_as_pasted(tmp_path, monkeypatch, page):
-    """Its ```python blocks, in order, in one namespace, from a folder that
-    holds examples/ as the repository's root does: none is a fragment."""
-    shutil.copytree(EXAMPLES, tmp_path / "examples")
-    monkeypatch.chdir(tmp_path)
-    blocks = re.findall(r"```python\n(.*?)```", (DOCS / page).read_text(encoding="utf-8"), re.DOTALL)
+    """None of the page's Python is a fragment."""
+    _, blocks = run_python_blocks(page, tmp_path, monkeypatch)
     assert blocks
-    namespace = {}
-    for number, block in enumerate(blocks, start=1):
-        try:
-            exec(compile(block, f"{page} block {number}", "exec"), namespace)
-        except Exception as error:  # name the block that failed
-            pytest.fail(f"block {number} of docs/{page}: {type(error).__name__}: {error}\n{block}")
 
 
 # --- every page -------------------------------------------------------------------------------
