@@ -105,13 +105,14 @@ def report_html(robot, config, results, reactions, *, title):
                 f"({_e(', '.join(f'{leg} {kind}' for leg, kind in zip(robot.legs, robot.leg_kinds)))})")
         parameters = _member_parameters(robot, config.mechanism)
         powers = "Actuator powers"
+    broken = _limits_broken(robot, config.limits, results)
     sections = [
         f"<h1>{_e(title)}</h1>",
         f'<p class="note">paradyn {_e(__version__)}: inverse kinematics and dynamics of {what}. '
         "SI units throughout. "
         f'<a download="results.csv" href="data:text/csv;base64,{_b64(csv_bytes)}">'
         "Download results.csv</a> (every sample, as <code>paradyn run</code> writes it).</p>",
-        _section("The answer", _answer(robot, config.limits, results, run_pngs["force.png"])),
+        _section("The answer", _answer(robot, config.limits, broken, results, run_pngs["force.png"])),
         _section("3-D view", _view(robot, results)),
         _section("Motion", _motion_text(robot, config.trajectory, results)
                  + _img(_motion_png(robot, results), "the coordinates with their rates and accelerations")),
@@ -125,7 +126,7 @@ def report_html(robot, config, results, reactions, *, title):
         _section("Peaks", _peaks_table(results) + _reaction_peaks_tables(robot, reactions)),
         _section("Singularity measure", _singularity(robot, results)),
         _section("Workspace slice through the motion", _workspace_slice(robot, config.limits, results)),
-        _section("Joint limits", _limits_text(robot, config.limits, results)),
+        _section("Joint limits", _limits_text(config.limits, broken)),
         sizing_report.sizing_section(robot, config, results),
         _section("Verification", _verification(results, reactions)),
         _section("Robot parameters", "<details><summary>what the config sets and what the model derives from it"
@@ -600,22 +601,14 @@ def _verification(results, reactions):
             + _img(_verification_png(results, reactions), "residuals of the three checks against time"))
 
 
-def _answer(robot, limits, results, force_png):
+def _answer(robot, limits, broken, results, force_png):
     """What the report finds, first: the limits honoured or the first sample
-    and leg past one, the worst singularity measure, each actuator's peak
-    force, power and stroke range, and the forces' plot."""
-    active = [name for name in BOUNDS if getattr(limits, name) is not None]
-    if not active:
+    and leg past one (`broken`, :func:`_limits_broken`), the worst singularity
+    measure, each actuator's peak force, power and stroke range, and the forces' plot."""
+    if not limits.checked:
         verdict = "<p>The config sets no joint limit: none is checked.</p>"
     else:
-        warn = dataclasses.replace(limits, on_limit="warn")
-        checked = robot.evaluate(results["q"], results["qd"], results["qdd"], t=results["t"], limits=warn,
-                                 outputs=("force",))
-        monitor = LimitMonitor(warn, robot.legs)
-        monitor.update(checked)
-        broken = monitor.report()
-        verdict = ('<p class="ok">Every sample is within the joint limits the config sets.</p>' if not broken else
-                   "<ul>" + "".join(f'<li class="failed">{_e(line)}</li>' for line in broken) + "</ul>")
+        verdict = _violations(broken, "Every sample is within the joint limits the config sets.")
     measure = np.maximum(results["jacobian_cond"], results["leg_cond"].max(axis=1))
     k = int(np.argmax(measure))
     rows = "".join(
@@ -686,21 +679,33 @@ def _reaction_peaks_tables(robot, reactions):
     return text + f'<ul class="note">{listed}</ul>'
 
 
-def _limits_text(robot, limits, results):
-    """The config's limits and the samples past each, by the core's limit report (as ``on_limit = "warn"``)."""
-    active = {name: getattr(limits, name) for name in BOUNDS if getattr(limits, name) is not None}
-    if not active:
-        return "<p>The config sets no joint limit (<code>[limits]</code>).</p>"
+def _limits_broken(robot, limits, results):
+    """The lines of the core's limit report of the motion (as ``on_limit = "warn"``); none without a limit."""
+    if not limits.checked:
+        return []
     warn = dataclasses.replace(limits, on_limit="warn")
     checked = robot.evaluate(results["q"], results["qd"], results["qdd"], t=results["t"], limits=warn,
                              outputs=("force",))
     monitor = LimitMonitor(warn, robot.legs)
     monitor.update(checked)
+    return monitor.report()
+
+
+def _violations(broken, none):
+    """The lines of `broken`, each flagged, or the sentence `none`."""
+    if not broken:
+        return f'<p class="ok">{_e(none)}</p>'
+    return "<ul>" + "".join(f'<li class="failed">{_e(line)}</li>' for line in broken) + "</ul>"
+
+
+def _limits_text(limits, broken):
+    """The config's limits and the samples past each (`broken`, :func:`_limits_broken`)."""
+    active = {name: getattr(limits, name) for name in BOUNDS if getattr(limits, name) is not None}
+    if not active:
+        return "<p>The config sets no joint limit (<code>[limits]</code>).</p>"
     listed = "".join(f"<li><code>limits.{_e(name)}</code> = {value:g}</li>" for name, value in active.items())
-    violations = monitor.report()
-    verdict = ("<p class=\"ok\">No sample passes a limit.</p>" if not violations else
-               "<ul>" + "".join(f'<li class="failed">{_e(line)}</li>' for line in violations) + "</ul>")
-    return f"<p>Limits set by the config, checked at every sample by the core:</p><ul>{listed}</ul>{verdict}"
+    return (f"<p>Limits set by the config, checked at every sample by the core:</p><ul>{listed}</ul>"
+            + _violations(broken, "No sample passes a limit."))
 
 
 def _section(heading, body):
