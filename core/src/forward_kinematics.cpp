@@ -20,23 +20,30 @@ double wrap_angle(double angle) {
   return wrapped == -pi ? pi : wrapped;
 }
 
-StrokeProblem stroke_problem(const Model& model, VectorRef strokes) {
+namespace {
+
+// The first leg of `strokes` whose stroke it cannot take, or -1; no allocation
+// (forward kinematics asks at every call).
+int invalid_stroke_leg(const Model& model, VectorRef strokes) {
   for (int i = 0; i < std::min<int>(model.legs(), static_cast<int>(strokes.size())); ++i) {
-    if (!std::isfinite(strokes(i))) return {i, "is not a finite number"};
-    const bool valid = legs::visit(model.leg(i), [&](const auto& kind) { return legs::valid_stroke(kind, strokes(i)); });
-    if (!valid) return {i, legs::visit(model.leg(i), [&](const auto& kind) { return legs::stroke_problem(kind, strokes(i)); })};
+    const bool valid = std::isfinite(strokes(i)) &&
+                       legs::visit(model.leg(i), [&](const auto& kind) { return legs::valid_stroke(kind, strokes(i)); });
+    if (!valid) return i;
   }
-  return {};
+  return -1;
 }
 
-// No message built here: forward kinematics asks this of every call, allocation-free.
+}  // namespace
+
+StrokeProblem stroke_problem(const Model& model, VectorRef strokes) {
+  const int i = invalid_stroke_leg(model, strokes);
+  if (i < 0) return {};
+  if (!std::isfinite(strokes(i))) return {i, "is not a finite number"};
+  return {i, legs::visit(model.leg(i), [&](const auto& kind) { return legs::stroke_problem(kind, strokes(i)); })};
+}
+
 bool valid_strokes(const Model& model, VectorRef strokes) {
-  if (strokes.size() != model.legs() || !strokes.allFinite()) return false;
-  for (int i = 0; i < model.legs(); ++i) {
-    const bool valid = legs::visit(model.leg(i), [&](const auto& kind) { return legs::valid_stroke(kind, strokes(i)); });
-    if (!valid) return false;
-  }
-  return true;
+  return strokes.size() == model.legs() && invalid_stroke_leg(model, strokes) < 0;
 }
 
 VecX wrap_coordinates(const Model& model, VectorRef q) {

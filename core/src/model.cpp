@@ -90,7 +90,7 @@ Leg leg_model(const LegParameters& p, const std::string& key, const Vec3& platfo
   std::visit(
       [&](const auto& kind) {
         const auto resolved = legs::resolve(kind, p, key, home_length, toward);
-        leg.home_axis = legs::home_axis(resolved, key, p.base, ball, toward);
+        leg.home_axis = legs::home_axis(resolved, key, leg, ball, toward);
         leg.type = resolved;
         leg.layout = legs::layout(kind);
       },

@@ -46,21 +46,6 @@ inline PusLeg resolve(const PusLeg&, const LegParameters& p, const std::string& 
   return pus;
 }
 
-// The rod's axis at home, n0: `toward` (base to ball) when the rod is as long
-// as that, else from the Hooke centre the rod's length puts on the slider.
-inline Vec3 home_axis(const PusLeg& pus, const std::string& key, const Vec3& base, const Vec3& ball,
-                      const Vec3& toward) {
-  const Vec3 d = ball - base;
-  if (pus.rod_length == d.norm()) return toward;
-  const double along = pus.slider_axis.dot(d);
-  const double discriminant = along * along - (d.squaredNorm() - pus.rod_length * pus.rod_length);
-  if (!(discriminant >= 0.0)) {
-    validation::reject(key + ".rod_length", "is too short to reach the ball joint from the slider at home", pus.rod_length);
-  }
-  const Vec3 rod = d - (along - pus.branch * std::sqrt(discriminant)) * pus.slider_axis;
-  return rod.normalized();
-}
-
 inline void zero_terms(const PusLeg& pus, LegChain& c) {
   c.massive = {pus.slider_mass != 0.0, false, pus.rod.mass != 0.0};
   c.rotational = {false, false, has_inertia(pus.rod)};
@@ -84,6 +69,20 @@ inline Status close_loop(const PusLeg& pus, const Leg& leg, double degenerate, c
   if (!(length > degenerate)) return Status::degenerate_leg;
   axis = rod / length;
   return Status::ok;
+}
+
+// The rod's axis at home, n0: `toward` (base to ball) when the rod is as long
+// as that, else the loop's closure at home (where the rod's length puts the
+// Hooke centre on the slider). `leg`: its base set.
+inline Vec3 home_axis(const PusLeg& pus, const std::string& key, const Leg& leg, const Vec3& ball,
+                      const Vec3& toward) {
+  if (pus.rod_length == (ball - leg.base).norm()) return toward;
+  Vec3 centre, axis;
+  double stroke = 0.0;
+  if (close_loop(pus, leg, 0.0, ball, centre, axis, stroke) != Status::ok) {
+    validation::reject(key + ".rod_length", "is too short to reach the ball joint from the slider at home", pus.rod_length);
+  }
+  return axis;
 }
 
 inline void place_bodies(const PusLeg& pus, const Leg& leg, const Vec3& hooke_centre, const Vec3&, const Vec3& n,

@@ -45,7 +45,7 @@ inline UpsLeg resolve(const UpsLeg&, const LegParameters& p, const std::string& 
 }
 
 // The leg's axis at home, n0: along `toward`, the unit vector from base to the ball.
-inline Vec3 home_axis(const UpsLeg&, const std::string&, const Vec3&, const Vec3&, const Vec3& toward) {
+inline Vec3 home_axis(const UpsLeg&, const std::string&, const Leg&, const Vec3&, const Vec3& toward) {
   return toward;
 }
 
