@@ -121,6 +121,12 @@ void bind_model(nb::module_& m) {
       .def_rw("inertia_axial", &AxialBodyParameters::inertia_axial)
       .def_rw("length", &AxialBodyParameters::length, nb::arg().none());
 
+  nb::class_<RigidBodyParameters>(m, "RigidBodyParameters", "A rigid body of a leg (a RUS crank).")
+      .def(nb::init<>())
+      .def_rw("mass", &RigidBodyParameters::mass)
+      .def_rw("com", &RigidBodyParameters::com, nb::arg().none())
+      .def_rw("inertia", &RigidBodyParameters::inertia);
+
   nb::class_<LegParameters>(m, "LegParameters", "One actuated leg (config [[leg]]).")
       .def(nb::init<>())
       .def_rw("name", &LegParameters::name)
@@ -146,6 +152,8 @@ void bind_model(nb::module_& m) {
       .def_rw("piston", &LegParameters::piston)
       .def_rw("slider_mass", &LegParameters::slider_mass)
       .def_rw("rod", &LegParameters::rod)
+      .def_rw("crank_tip", &LegParameters::crank_tip, nb::arg().none())
+      .def_rw("crank", &LegParameters::crank, nb::arg().none())
       .def_rw("friction", &LegParameters::friction);
 
   nb::class_<PlatformParameters>(m, "PlatformParameters", "The platform (config [platform]).")
@@ -204,10 +212,18 @@ void bind_model(nb::module_& m) {
       .def_ro("slider_mass", &PusLeg::slider_mass)
       .def_ro("rod", &PusLeg::rod, "com from the Hooke centre");
 
+  nb::class_<RusLeg>(m, "RusLeg", "A RUS leg's own parameters, resolved.")
+      .def_ro("motor_axis", &RusLeg::motor_axis)
+      .def_ro("crank_tip", &RusLeg::crank_tip, "the Hooke centre at home")
+      .def_ro("crank_radius", &RusLeg::crank_radius, "the crank tip's distance from the motor axis (m)")
+      .def_ro("rod_length", &RusLeg::rod_length)
+      .def_ro("crank", &RusLeg::crank_body, "com from the base point")
+      .def_ro("rod", &RusLeg::rod, "com from the Hooke centre");
+
   nb::class_<Leg>(m, "Leg", "An actuated leg, resolved.")
       .def_ro("name", &Leg::name)
       .def_prop_ro("kind", [](const Leg& l) { return std::string(l.layout.kind); })
-      .def_ro("parameters", &Leg::type, "the kind's own parameters: UpsLeg or PusLeg")
+      .def_ro("parameters", &Leg::type, "the kind's own parameters: UpsLeg, PusLeg or RusLeg")
       .def_prop_ro("bodies",
                    [](const Leg& l) {
                      nb::list out;

@@ -19,6 +19,8 @@ const char* describe(Status status) {
     case Status::singular_mass_matrix: return "mass matrix not positive definite (a coordinate moves no mass)";
     case Status::outside_stroke: return "stroke outside its cylinder's travel";
     case Status::singular_slider: return "slider singular (rod perpendicular to its slider)";
+    case Status::unreachable_crank: return "ball joint out of the rod's reach from the crank";
+    case Status::singular_crank: return "crank singular (rod perpendicular to the crank tip's path)";
   }
   return "unknown status";
 }
@@ -38,6 +40,8 @@ const char* status_name(Status status) {
     case Status::singular_mass_matrix: return "singular_mass_matrix";
     case Status::outside_stroke: return "outside_stroke";
     case Status::singular_slider: return "singular_slider";
+    case Status::unreachable_crank: return "unreachable_crank";
+    case Status::singular_crank: return "singular_crank";
   }
   return "unknown";
 }
@@ -73,6 +77,7 @@ Data::Data(const Model& model) : coordinates(model.coordinates()) {
       legs::visit(l, [&](const auto& kind) { legs::zero_terms(kind, c); });
     }
     for (Vec3* v : {&platform_arm[i], &ball_joint[i], &hooke_centre[i], &leg_axis[i]}) v->setZero();
+    carrier_rotation[i].setIdentity();
     cross_rotation[i].setIdentity();
     leg_rotation[i].setIdentity();
     leg_system[i].setZero();

@@ -16,7 +16,8 @@ void diagnostics(const Model& model, const Data& data, Diagnostics& out) {
   out.hooke_angle.resize(n);
   out.ball_angle.resize(n);
   for (int i = 0; i < n; ++i) {
-    out.hooke_angle(i) = angle_between(data.leg_axis[i], model.leg(i).home_axis);
+    // From the home axis as the body carrying the Hooke joint holds it now.
+    out.hooke_angle(i) = angle_between(data.leg_axis[i], data.carrier_rotation[i] * model.leg(i).home_axis);
     out.ball_angle(i) = angle_between(data.leg_axis[i], data.platform_rotation * model.leg(i).ball_axis);
   }
   out.platform_tilt = angle_between(data.platform_rotation.col(2), Vec3::UnitZ());

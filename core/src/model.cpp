@@ -89,7 +89,7 @@ Leg leg_model(const LegParameters& p, const std::string& key, const Vec3& platfo
   const Vec3 toward = (ball - p.base) / home_length;
   std::visit(
       [&](const auto& kind) {
-        const auto resolved = legs::resolve(kind, p, key, home_length, toward);
+        const auto resolved = legs::resolve(kind, p, key, home_length, toward, ball);
         leg.home_axis = legs::home_axis(resolved, key, leg, ball, toward);
         leg.type = resolved;
         leg.layout = legs::layout(kind);
@@ -239,7 +239,8 @@ Model::Model(const Mechanism& m, std::optional<PaperRobot> paper) : mechanism_(m
     const LegInertialBodies bodies = legs::visit(leg, [](const auto& kind) { return legs::inertial_bodies(kind); });
     for (int b = 0; b < bodies.count; ++b) {
       const LegInertialBody& body = bodies.body[b];
-      std::vector<double> values = axial_parameters(body.properties);
+      std::vector<double> values =
+          body.kind == InertialKind::rigid ? rigid_parameters(body.rigid) : axial_parameters(body.properties);
       values.resize(static_cast<size_t>(paradyn::parameter_count(body.kind)));
       add_group({body.kind, "leg." + leg.name + "." + body.name, 0, i, body.body, body.reference, body.direction},
                 values);

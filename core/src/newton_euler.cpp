@@ -90,7 +90,8 @@ Status newton_euler_k(const Model& model, const Data& data, Reactions& out) {
       out.leg_joint_moment[i][m] = leg_outer[i][m].moment + (data.ball_joint[i] - c.origin[m]).cross(B);
     }
     const int actuated = model.leg(i).layout.actuated;
-    out.actuator_force(i) = c.axis[actuated].dot(out.leg_joint_force[i][actuated]);
+    const Wrench at_actuator{out.leg_joint_force[i][actuated], out.leg_joint_moment[i][actuated]};
+    out.actuator_force(i) = c.axis[actuated].dot(free_part(c, actuated, at_actuator));
   }
   for (int j = 0; j < K; ++j) {
     Wrench r = chain_outer[j];

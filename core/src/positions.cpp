@@ -2,6 +2,7 @@
 #include <limits>
 
 #include "fast_atan2.hpp"
+#include "rotation.hpp"
 #include "legs/dispatch.hpp"
 #include "paradyn/algorithms.hpp"
 
@@ -11,19 +12,7 @@ namespace {
 // Below this, relative to the robot's size, a leg has no axis.
 constexpr double kDegenerateLength = 1e-9;
 
-// Rot(axis, angle) from the angle's cosine c and sine s (Rodrigues):
-// c 1 + s [axis]x + (1 - c) axis axis^T, written in place.
-inline void rotation(const Vec3& axis, double c, double s, Mat3& r) {
-  const Vec3 sin_axis = s * axis;
-  const Vec3 cos1_axis = (1.0 - c) * axis;
-  r(0, 1) = cos1_axis(0) * axis(1) - sin_axis(2);
-  r(1, 0) = cos1_axis(0) * axis(1) + sin_axis(2);
-  r(0, 2) = cos1_axis(0) * axis(2) + sin_axis(1);
-  r(2, 0) = cos1_axis(0) * axis(2) - sin_axis(1);
-  r(1, 2) = cos1_axis(1) * axis(2) - sin_axis(0);
-  r(2, 1) = cos1_axis(1) * axis(2) + sin_axis(0);
-  r.diagonal() = cos1_axis.cwiseProduct(axis).array() + c;
-}
+using detail::rotation;
 
 // eq. (6)-(8) generalised: the passive chain's pose by the product of
 // exponentials, T_j = T_{j-1} exp(S_j (q_j - h_j)); joint j's axis and point
@@ -70,16 +59,27 @@ Status close_leg_loop(const Model& model, Data& data, int i) {
   const double degenerate = kDegenerateLength * model.characteristic_length();
   return legs::visit(leg, [&](const auto& kind) {
     return legs::close_loop(kind, leg, degenerate, data.ball_joint[i], data.hooke_centre[i], data.leg_axis[i],
-                            data.stroke(i));
+                            data.stroke(i), data.carrier_rotation[i]);
   });
 }
 
-// The Hooke joint's angles and the leg's bodies, from its axis n.
+// The Hooke joint's angles and the leg's bodies, from its axis n. The
+// angles are those in the axes of the body carrying the joint's first axis
+// (the base's but for a RUS crank): n is taken into them, and the cross's
+// and the leg's orientations and the cross's second axis out of them.
 Status place_leg(const Model& model, Data& data, int i) {
   const Leg& leg = model.leg(i);
+  const bool turns = legs::visit(leg, [](const auto& kind) { return legs::carrier_turns(kind); });
+  const Mat3& carrier = data.carrier_rotation[i];
   const Vec3& u = leg.hooke_axis;
   const Vec3& w0 = leg.hooke_second_axis;
-  const Vec3& n = data.leg_axis[i];
+  const Vec3 n = turns ? Vec3(carrier.transpose() * data.leg_axis[i]) : data.leg_axis[i];
+  const auto place_bodies = [&](const Vec3& second) {
+    legs::visit(leg, [&](const auto& kind) {
+      legs::place_bodies(kind, leg, data.hooke_centre[i], data.ball_joint[i], data.leg_axis[i], second, carrier,
+                         data.leg[i]);
+    });
+  };
 
   // n = -cos psi u - sin psi sin phi10 w0 + sin psi cos phi10 v in (u, w0, v),
   // psi = beta + phi21, on the branch sin psi > 0 that holds the home pose.
@@ -95,9 +95,7 @@ Status place_leg(const Model& model, Data& data, int i) {
     data.phi10(i) = data.phi21(i) = nan;
     data.cross_rotation[i].setConstant(nan);
     data.leg_rotation[i].setConstant(nan);
-    legs::visit(leg, [&](const auto& kind) {
-      legs::place_bodies(kind, leg, data.hooke_centre[i], data.ball_joint[i], n, Vec3::Constant(nan), data.leg[i]);
-    });
+    place_bodies(Vec3::Constant(nan));
     return Status::singular_hooke_joint;
   }
   data.phi10(i) = detail::fast_atan2(-n_w, n_v);
@@ -107,16 +105,18 @@ Status place_leg(const Model& model, Data& data, int i) {
   // cos phi10 = n_v / sin psi, sin phi10 = -n_w / sin psi; phi21 = psi - beta
   // with (cos psi, sin psi) = (-n_u, sin psi).
   const double cos_phi10 = n_v / sin_psi, sin_phi10 = -n_w / sin_psi;
-  rotation(u, cos_phi10, sin_phi10, data.cross_rotation[i]);
+  Mat3& cross = data.cross_rotation[i];
+  rotation(u, cos_phi10, sin_phi10, cross);
   Mat3 phi21_rotation;
   rotation(w0, sin_psi * leg.sin_beta - n_u * leg.cos_beta, sin_psi * leg.cos_beta + n_u * leg.sin_beta,
            phi21_rotation);
-  data.leg_rotation[i].noalias() = data.cross_rotation[i] * phi21_rotation;
-  const Vec3 second = cos_phi10 * w0 + sin_phi10 * leg.hooke_normal;  // Rot(u, phi10) w0; u x w0 = v
-
-  legs::visit(leg, [&](const auto& kind) {
-    legs::place_bodies(kind, leg, data.hooke_centre[i], data.ball_joint[i], n, second, data.leg[i]);
-  });
+  Vec3 second = cos_phi10 * w0 + sin_phi10 * leg.hooke_normal;  // Rot(u, phi10) w0; u x w0 = v
+  if (turns) {
+    cross = carrier * cross;
+    second = carrier * second;
+  }
+  data.leg_rotation[i].noalias() = cross * phi21_rotation;
+  place_bodies(second);
   return Status::ok;
 }
 

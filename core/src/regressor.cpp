@@ -100,8 +100,10 @@ void regressor_k(const Model& model, const Data& data, RegressorRef y) {
                  : body_motion<K, K>(data.chain, group.body, point, fixed<K, K>(data.jacobian_inverse), gravity);
     switch (group.kind) {
       case InertialKind::rigid:
+        // A leg's rigid body carries its Hooke joint (legs.hpp).
         rigid_columns(motion,
                       group.reference == ReferencePoint::platform ? data.platform_rotation
+                      : leg >= 0                                  ? data.carrier_rotation[leg]
                                                                   : data.chain_rotation[group.body],
                       y, group.first);
         break;

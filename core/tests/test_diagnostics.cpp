@@ -80,6 +80,12 @@ Mechanism scaled(Mechanism m, double s) {
     leg.base *= s;
     leg.platform *= s;
     if (leg.closed_length) *leg.closed_length *= s;
+    if (leg.rod_length) *leg.rod_length *= s;
+    if (leg.crank_tip) *leg.crank_tip *= s;
+    if (leg.crank) {
+      if (leg.crank->com) *leg.crank->com *= s;
+      leg.crank->inertia *= s * s;
+    }
     for (AxialBodyParameters* b : {&leg.cylinder, &leg.piston, &leg.rod}) {
       if (b->com) *b->com *= s;
       if (b->length) *b->length *= s;
@@ -92,7 +98,7 @@ Mechanism scaled(Mechanism m, double s) {
 
 TEST(Diagnostics, MeasureAndForcesDoNotDependOnTheUnitOfLength) {
   // Lengths times s and time times sqrt(s): every acceleration, hence every
-  // force, is unchanged, and so is the measure.
+  // force, is unchanged (a torque is times s), and so is the measure.
   Random random(10);
   const double s = 0.1, time = std::sqrt(s);
   for (const auto kind : kKinds) {
@@ -112,7 +118,13 @@ TEST(Diagnostics, MeasureAndForcesDoNotDependOnTheUnitOfLength) {
     EXPECT_NEAR(small_data.jacobian_condition, data.jacobian_condition, 1e-12 * data.jacobian_condition)
         << kind_name(kind);
     EXPECT_NEAR((small_data.leg_condition - data.leg_condition).cwiseAbs().maxCoeff(), 0.0, 1e-12);
-    EXPECT_NEAR((small_data.force - data.force).cwiseAbs().maxCoeff(), 0.0, 1e-10 * data.force.cwiseAbs().maxCoeff());
+    // A motor's torque is a force times a length.
+    VecX force = data.force;
+    for (int i = 0; i < model.legs(); ++i) {
+      const LegLayout& layout = model.leg(i).layout;
+      if (layout.bodies[layout.actuated].joint == JointType::revolute) force(i) *= s;
+    }
+    EXPECT_NEAR((small_data.force - force).cwiseAbs().maxCoeff(), 0.0, 1e-10 * data.force.cwiseAbs().maxCoeff());
   }
 }
 

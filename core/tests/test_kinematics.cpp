@@ -48,7 +48,10 @@ TEST(Positions, EveryKindAtHome) {
     for (int i = 0; i < model.legs(); ++i) {
       const Leg& leg = model.leg(i);
       const auto* ups = std::get_if<UpsLeg>(&leg.type);
-      const double stroke = ups ? (data.ball_joint[i] - leg.base).norm() - ups->closed_length : 0.0;
+      const auto* rus = std::get_if<RusLeg>(&leg.type);  // its crank turned at home by a rod of its own length
+      const double stroke = ups ? (data.ball_joint[i] - leg.base).norm() - ups->closed_length
+                            : rus ? rus->home_stroke
+                                  : 0.0;
       EXPECT_NEAR(data.stroke(i), stroke, 1e-14) << kind_name(kind) << " leg " << leg.name;
       EXPECT_NEAR(data.phi10(i), 0.0, 1e-14);
       EXPECT_NEAR(data.phi21(i), 0.0, 1e-14);
@@ -96,21 +99,30 @@ TEST(Positions, LoopsCloseAndHookeAnglesRebuildTheAxis) {
           // The piston's tip is the ball joint; the stroke, the length less the closed length.
           EXPECT_NEAR((c.origin[2] + ups->piston_length * data.leg_axis[i] - ball).norm(), 0.0, 1e-14);
           EXPECT_NEAR(data.stroke(i), (ball - leg.base).norm() - ups->closed_length, 1e-14);
-        } else {
+        } else if (const auto* pus = std::get_if<PusLeg>(&leg.type)) {
           // The rod, of constant length, from the slider's Hooke centre to the ball joint.
-          const PusLeg& pus = std::get<PusLeg>(leg.type);
-          const Vec3 hooke = leg.base + data.stroke(i) * pus.slider_axis;
-          EXPECT_NEAR((ball - hooke).norm(), pus.rod_length, 1e-14);
-          EXPECT_GT(pus.branch * (ball - hooke).dot(pus.slider_axis), 0.0);  // the home branch
+          const Vec3 hooke = leg.base + data.stroke(i) * pus->slider_axis;
+          EXPECT_NEAR((ball - hooke).norm(), pus->rod_length, 1e-14);
+          EXPECT_GT(pus->branch * (ball - hooke).dot(pus->slider_axis), 0.0);  // the home branch
         }
-        // n = Rot(u, phi10) Rot(w0, phi21) n0, and the cross's second axis is
-        // perpendicular to the first and to the leg.
-        const Mat3 rebuilt = (Eigen::AngleAxisd(data.phi10(i), leg.hooke_axis) *
-                              Eigen::AngleAxisd(data.phi21(i), leg.hooke_second_axis)).toRotationMatrix();
+        // The body carrying the Hooke joint: a RUS crank, turned from home by
+        // the stroke less the home stroke about the motor axis.
+        Mat3 carrier = Mat3::Identity();
+        if (const auto* rus = std::get_if<RusLeg>(&leg.type)) {
+          carrier = Eigen::AngleAxisd(data.stroke(i) - rus->home_stroke, rus->motor_axis).toRotationMatrix();
+          const Vec3 tip = leg.base + Eigen::AngleAxisd(data.stroke(i), rus->motor_axis) * (rus->crank_tip - leg.base);
+          EXPECT_NEAR((data.hooke_centre[i] - tip).norm(), 0.0, 1e-14);
+          EXPECT_NEAR((ball - tip).norm(), rus->rod_length, 1e-14);
+          EXPECT_GT(rus->branch * (ball - tip).dot(rus->motor_axis.cross(tip - leg.base)), 0.0);  // the home branch
+        }
+        // n = C Rot(u, phi10) Rot(w0, phi21) n0 (C the carrier), and the
+        // cross's second axis is perpendicular to the first and to the leg.
+        const Mat3 rebuilt = carrier * (Eigen::AngleAxisd(data.phi10(i), leg.hooke_axis) *
+                                        Eigen::AngleAxisd(data.phi21(i), leg.hooke_second_axis)).toRotationMatrix();
         EXPECT_NEAR((rebuilt * leg.home_axis - data.leg_axis[i]).norm(), 0.0, 1e-14);
         EXPECT_NEAR((data.leg_rotation[i] - rebuilt).norm(), 0.0, 1e-14);
-        const Vec3& second = std::holds_alternative<UpsLeg>(leg.type) ? c.axis[1] : c.axis[2];
-        EXPECT_NEAR(second.dot(leg.hooke_axis), 0.0, 1e-15);
+        const Vec3& second = c.axis[leg.layout.cross + 1];
+        EXPECT_NEAR(second.dot(carrier * leg.hooke_axis), 0.0, 1e-15);
         EXPECT_NEAR(second.dot(data.leg_axis[i]), 0.0, 1e-15);
       }
     }
@@ -137,6 +149,13 @@ TEST(Positions, SingularAndDegeneratePosesAreReported) {
   VecX far = pus.home();
   far(1) += 10.0;  // y, across the rails: beyond the rods' reach
   EXPECT_EQ(positions(pus, pus_data, far), Status::unreachable_leg);
+
+  const Model rus(random.member(testing::Kind::rus_stewart));
+  Data rus_data(rus);
+  far = rus.home();
+  far(2) += 1.0;  // z: beyond the cranks' and rods' reach
+  EXPECT_EQ(positions(rus, rus_data, far), Status::unreachable_crank);
+  EXPECT_EQ(rus_data.failed_leg, 0);
 }
 
 TEST(Velocities, AgreeWithFiniteDifferencesOfPositions) {
@@ -161,7 +180,7 @@ TEST(Velocities, AgreeWithFiniteDifferencesOfPositions) {
       for (int i = 0; i < model.legs(); ++i) {
         const LegChain& c = now.leg[i];
         const Leg& leg = model.leg(i);
-        const int hooke = std::holds_alternative<UpsLeg>(leg.type) ? 0 : 1;  // the first Hooke joint in the leg's chain
+        const int hooke = leg.layout.cross;  // the first Hooke joint in the leg's chain
         EXPECT_NEAR(c.rate(hooke), rate(before.phi10(i), after.phi10(i)), kFiniteDifferenceTolerance);
         EXPECT_NEAR(c.rate(hooke + 1), rate(before.phi21(i), after.phi21(i)), kFiniteDifferenceTolerance);
         EXPECT_NEAR(now.stroke_rate(i), rate(before.stroke(i), after.stroke(i)), kFiniteDifferenceTolerance);
@@ -194,21 +213,24 @@ TEST(Accelerations, AgreeWithFiniteDifferencesOfVelocities) {
       const Data now = evaluated(model, motion, 0.0);
       const Data before = evaluated(model, motion, -kStep);
       const Data after = evaluated(model, motion, kStep);
+      // The differences' error is relative: a RUS crank's short radius makes
+      // its accelerations tens of rad/s^2.
+      const auto tolerance = [](double magnitude) { return kFiniteDifferenceTolerance * (1.0 + magnitude); };
       const auto check = [&](const auto& chain, const auto& chain_before, const auto& chain_after, int bodies) {
         for (int k = 0; k < bodies; ++k) {
           const Vec3 epsilon = (chain_after.omega[k] - chain_before.omega[k]) / (2 * kStep);
           const Vec3 gamma = (chain_after.velocity[k] - chain_before.velocity[k]) / (2 * kStep);
-          EXPECT_NEAR((chain.epsilon[k] - epsilon).norm(), 0.0, kFiniteDifferenceTolerance) << kind_name(kind);
-          EXPECT_NEAR((chain.acceleration[k] - gamma).norm(), 0.0, kFiniteDifferenceTolerance) << kind_name(kind);
-          EXPECT_NEAR(chain.accel(k), (chain_after.rate(k) - chain_before.rate(k)) / (2 * kStep),
-                      kFiniteDifferenceTolerance);
+          EXPECT_NEAR((chain.epsilon[k] - epsilon).norm(), 0.0, tolerance(epsilon.norm())) << kind_name(kind);
+          EXPECT_NEAR((chain.acceleration[k] - gamma).norm(), 0.0, tolerance(gamma.norm())) << kind_name(kind);
+          const double accel = (chain_after.rate(k) - chain_before.rate(k)) / (2 * kStep);
+          EXPECT_NEAR(chain.accel(k), accel, tolerance(std::abs(accel)));
         }
       };
       check(now.chain, before.chain, after.chain, model.coordinates());
       for (int i = 0; i < model.legs(); ++i) {
         check(now.leg[i], before.leg[i], after.leg[i], kLegBodies);
-        EXPECT_NEAR(now.stroke_accel(i), (after.stroke_rate(i) - before.stroke_rate(i)) / (2 * kStep),
-                    kFiniteDifferenceTolerance);
+        const double stroke_accel = (after.stroke_rate(i) - before.stroke_rate(i)) / (2 * kStep);
+        EXPECT_NEAR(now.stroke_accel(i), stroke_accel, tolerance(std::abs(stroke_accel)));
       }
     }
   }

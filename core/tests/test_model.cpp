@@ -126,7 +126,7 @@ TEST(Model, FamilyRejectionsNameTheKey) {
   }, "leg.A.hooke_axis lies along the leg at home");
   expect(stewart, [](Mechanism& m) { m.legs[0].cylinder.mass = -2.0; }, "leg.A.cylinder.mass must not be negative");
   expect(stewart, [](Mechanism& m) { m.legs[0].closed_length = 0.0; }, "leg.A.closed_length must be positive");
-  expect(stewart, [](Mechanism& m) { m.legs[0].axis = Vec3::UnitZ(); }, "leg.A.axis is for PUS legs");
+  expect(stewart, [](Mechanism& m) { m.legs[0].axis = Vec3::UnitZ(); }, "leg.A.axis is for PUS and RUS legs");
   expect(stewart, [](Mechanism& m) { m.platform.inertia.reset(); }, "platform.inertia is required");
   expect(stewart, [](Mechanism& m) { m.chain[4].inertia = Vec3(1.0, 1.0, 3.0).asDiagonal(); },
          "chain.pitch.inertia must satisfy the triangle inequality");

@@ -37,7 +37,8 @@ double total_mass(const Mechanism& m) {
   double mass = m.platform.mass;
   for (const auto& joint : m.chain) mass += joint.mass;
   for (const auto& leg : m.legs) {
-    mass += leg.kind == LegKind::ups ? leg.cylinder.mass + leg.piston.mass : leg.slider_mass + leg.rod.mass;
+    // Each kind sets its own bodies; the others' are zero.
+    mass += leg.cylinder.mass + leg.piston.mass + leg.slider_mass + leg.rod.mass + (leg.crank ? leg.crank->mass : 0.0);
   }
   return mass;
 }

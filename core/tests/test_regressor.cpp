@@ -47,6 +47,11 @@ Mechanism other_masses(Random& random, Mechanism m) {
     leg.rod = random_axial(random, 0.4);
     leg.rod.length.reset();
     leg.slider_mass = random.uniform(0.5, 5.0);
+    if (leg.crank) {
+      leg.crank->mass = random.uniform(0.2, 3.0);
+      leg.crank->com = leg.base + random.vector(-0.2, 0.2);
+      leg.crank->inertia = random.inertia(0.02);
+    }
   }
   add_friction(random, m);
   return m;

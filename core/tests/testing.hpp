@@ -15,9 +15,9 @@ namespace paradyn::testing {
 
 // The members the tests draw from: the paper's robot, and one of each shape
 // of docs/mechanisms.md's presets.
-enum class Kind { paper, gough_stewart, tricept, hexaglide, pus3 };
+enum class Kind { paper, gough_stewart, tricept, hexaglide, pus3, rus_stewart, delta };
 inline const std::vector<Kind> kKinds = {Kind::paper, Kind::gough_stewart, Kind::tricept, Kind::hexaglide,
-                                         Kind::pus3};
+                                         Kind::pus3,  Kind::rus_stewart,   Kind::delta};
 inline std::string kind_name(Kind kind) {
   switch (kind) {
     case Kind::paper: return "paper";
@@ -25,6 +25,8 @@ inline std::string kind_name(Kind kind) {
     case Kind::tricept: return "tricept";
     case Kind::hexaglide: return "hexaglide";
     case Kind::pus3: return "pus3";
+    case Kind::rus_stewart: return "rus_stewart";
+    case Kind::delta: return "delta";
   }
   return "";
 }
@@ -203,6 +205,31 @@ class Random {
     return leg;
   }
 
+  // A motor about `axis` through `base`, its crank to `tip`, a rod to the
+  // ball joint (`platform` from G); the Hooke joint's first axis near the
+  // motor's. Half the rods are of their own length, not the home distance:
+  // the crank is then turned at home.
+  LegParameters rus(const std::string& name, const Vec3& base, const Vec3& axis, const Vec3& tip, const Vec3& platform,
+                    const Vec3& G) {
+    LegParameters leg;
+    leg.name = name;
+    leg.kind = LegKind::rus;
+    leg.base = base;
+    leg.axis = axis;
+    leg.crank_tip = tip;
+    leg.platform = platform;
+    leg.hooke_axis = (axis + vector(-0.2, 0.2)).normalized();
+    RigidBodyParameters crank;
+    crank.mass = uniform(0.3, 1.5);
+    crank.com = base + uniform(0.2, 0.7) * (tip - base) + vector(-0.02, 0.02);
+    crank.inertia = inertia(crank.mass * (tip - base).squaredNorm() * 0.1);
+    leg.crank = crank;
+    leg.rod = rod(0.6, true);
+    leg.rod.length.reset();
+    if (uniform(0.0, 1.0) < 0.5) leg.rod_length = (G + platform - tip).norm() * uniform(0.98, 1.02);
+    return leg;
+  }
+
   Mechanism draw(Kind kind) {
     const double pi = std::acos(-1.0);
     const auto planar = [](double radius, double angle, double z) {
@@ -276,6 +303,44 @@ class Random {
           const Vec3 tangent(-std::sin(angle), std::cos(angle), 0.0);
           m.legs.push_back(pus(names[i], planar(rb, angle, uniform(0.2, 0.4)), Vec3::UnitZ(),
                                planar(rp, angle + uniform(-0.1, 0.1), 0.0), tangent));
+        }
+        return m;
+      }
+      case Kind::rus_stewart: {
+        // Gough-Stewart's pairs of base points, each a motor about the base
+        // circle's tangent turning a horizontal crank inwards.
+        const double rb = uniform(0.5, 0.7), rp = uniform(0.2, 0.3), h = uniform(0.5, 0.7), rc = uniform(0.25, 0.35);
+        const double db = uniform(0.15, 0.3), dp = uniform(0.15, 0.3);
+        const Vec3 G(uniform(-0.03, 0.03), uniform(-0.03, 0.03), h);
+        platform(m, G, rp);
+        free_platform(m, G);
+        for (int i = 0; i < 6; ++i) {
+          const double side = i % 2 == 0 ? -1.0 : 1.0;
+          const double base_angle = 2.0 * pi / 3.0 * (i / 2) + side * db;
+          const double platform_angle = 2.0 * pi / 3.0 * (i / 2) + side * (pi / 3.0 - dp);
+          const Vec3 base = planar(rb, base_angle, 0.0);
+          const Vec3 axis(-std::sin(base_angle), std::cos(base_angle), uniform(-0.1, 0.1));
+          const Vec3 tip = base - rc * planar(1.0, base_angle + uniform(-0.2, 0.2), uniform(-0.2, 0.2));
+          m.legs.push_back(rus(names[i], base, axis, tip, planar(rp, platform_angle, 0.0), G));
+        }
+        return m;
+      }
+      case Kind::delta: {
+        // Three motors about the base circle's tangents, cranks outwards
+        // and down; the platform below, kept level by an x, y, z chain.
+        const double rb = uniform(0.15, 0.25), rp = uniform(0.04, 0.08), h = uniform(0.5, 0.7), rc = uniform(0.2, 0.3);
+        const Vec3 G(uniform(-0.03, 0.03), uniform(-0.03, 0.03), -h);
+        platform(m, G, rp);
+        const auto P = JointType::prismatic;
+        m.chain = {joint("x", P, Vec3::UnitX(), Vec3::Zero(), G(0)), joint("y", P, Vec3::UnitY(), Vec3::Zero(), G(1)),
+                   joint("z", P, Vec3::UnitZ(), Vec3::Zero(), G(2))};
+        for (int i = 0; i < 3; ++i) {
+          const double angle = 2.0 * pi / 3.0 * i + uniform(-0.05, 0.05);
+          const Vec3 base = planar(rb, angle, 0.0);
+          const Vec3 axis(-std::sin(angle), std::cos(angle), 0.0);
+          const double down = uniform(0.3, 0.6);
+          const Vec3 tip = base + rc * planar(std::cos(down), angle, -std::sin(down));
+          m.legs.push_back(rus(names[i], base, axis, tip, planar(rp, angle, 0.0), G));
         }
         return m;
       }

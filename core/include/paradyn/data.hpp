@@ -27,6 +27,8 @@ enum class Status : std::uint8_t {
   singular_mass_matrix,  // forward dynamics: a coordinate moves no mass (M not positive definite)
   outside_stroke,        // a stroke outside its cylinder's travel (stiffness.hpp)
   singular_slider,       // a PUS leg's eq. (14) matrix singular (rod perpendicular to its slider)
+  unreachable_crank,     // a RUS leg's rod cannot reach its ball joint from the crank tip's circle
+  singular_crank,        // a RUS leg's eq. (14) matrix singular (rod perpendicular to the crank tip's path)
 };
 
 // The stages of the inverse model, in order (algorithms.hpp).
@@ -41,7 +43,7 @@ const char* status_name(Status status);
 // pose or input that could not be evaluated at all.
 inline bool is_singular(Status status) {
   return status == Status::singular_hooke_joint || status == Status::singular_slider ||
-         status == Status::singular_jacobian;
+         status == Status::singular_crank || status == Status::singular_jacobian;
 }
 
 struct Data {
@@ -60,10 +62,13 @@ struct Data {
   std::array<LegChain, kMaxLegs> leg;
   std::array<Vec3, kMaxLegs> platform_arm;      // G -> ball joint = R platform_i
   std::array<Vec3, kMaxLegs> ball_joint;        // A4
-  std::array<Vec3, kMaxLegs> hooke_centre;      // UPS: the base; PUS: base + stroke slider axis
+  std::array<Vec3, kMaxLegs> hooke_centre;      // UPS: the base; PUS: base + stroke slider axis; RUS: the crank tip
+  // The axes of the body that carries the Hooke joint's first axis (base axes
+  // at home): the identity but for a RUS leg's crank, Rot(motor axis, stroke).
+  std::array<Mat3, kMaxLegs> carrier_rotation;
   std::array<Vec3, kMaxLegs> leg_axis;          // n, from the Hooke centre to the ball joint
-  std::array<Mat3, kMaxLegs> cross_rotation;    // Rot(u, phi10)
-  std::array<Mat3, kMaxLegs> leg_rotation;      // cylinder, piston or rod: Rot(u, phi10) Rot(w0, phi21)
+  std::array<Mat3, kMaxLegs> cross_rotation;    // carrier Rot(u, phi10)
+  std::array<Mat3, kMaxLegs> leg_rotation;      // cylinder, piston or rod: carrier Rot(u, phi10) Rot(w0, phi21)
   VecX stroke;                                  // lambda
   VecX phi10, phi21;                            // the Hooke joint's angles, zero at home
   VecX hooke_sine;                              // sin psi = |n x u|: 0 where the leg lies along its Hooke axis
@@ -91,7 +96,7 @@ struct Data {
 
   // inverse_dynamics() -- eq. (19)-(21)
   VecX generalized_force;  // the inertia and weight forces in the coordinates: M(q) qdd + h(q, qd)
-  VecX force;              // actuator forces, along +n (UPS) or +slider axis (PUS), friction included
+  VecX force;              // actuator forces, along +n (UPS) or +slider axis (PUS), torques about +motor axis (RUS), friction included
   VecX friction;           // its friction's share (friction.hpp)
   VecX power;              // p = f * stroke_rate
 

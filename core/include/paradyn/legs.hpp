@@ -16,6 +16,14 @@ namespace paradyn {
 // Every kind's chain has three bodies (chain.hpp).
 inline constexpr int kLegBodies = 3;
 
+// Mass properties of a rigid body about its reference point, in base axes
+// at the home pose.
+struct Body {
+  double mass = 0.0;
+  Vec3 com = Vec3::Zero();      // centre of mass - reference point
+  Mat3 inertia = Mat3::Zero();  // about the centre of mass
+};
+
 // Mass properties of a body that is axisymmetric about its leg's axis.
 struct AxialBody {
   double mass = 0.0;
@@ -46,7 +54,28 @@ struct PusLeg {
   AxialBody rod;  // com from the Hooke centre
 };
 
-using LegType = std::variant<UpsLeg, PusLeg>;
+// RUS: a motor turns a crank about motor_axis through the leg's base; the
+// Hooke joint at the crank's tip, C = base + Rot(motor_axis, stroke)
+// (crank_tip - base); a rod of constant length to the ball joint. `branch`
+// is +-1, the sign of the rod's component along the crank tip's path at home
+// (the root of the loop closure that holds home), as PusLeg's. The home
+// stroke is 0 unless a calibrated rod_length moves it.
+struct RusLeg {
+  Vec3 motor_axis = Vec3::UnitY();  // a, unit
+  Vec3 crank_tip = Vec3::UnitX();   // the Hooke centre at zero stroke
+  // crank_tip - base = crank_along a + crank_radial; crank_tangent = a x crank_radial.
+  double crank_along = 0.0;
+  Vec3 crank_radial = Vec3::UnitX();
+  double crank_radius = 1.0;        // |crank_radial|
+  Vec3 crank_tangent = Vec3::UnitZ();
+  double rod_length = 0.0;
+  double branch = 1.0;
+  double home_stroke = 0.0, cos_home = 1.0, sin_home = 0.0;
+  Body crank_body;  // com from base, at home
+  AxialBody rod;    // com from the Hooke centre
+};
+
+using LegType = std::variant<UpsLeg, PusLeg, RusLeg>;
 
 // Where a leg's bodies sit in its chain (chain.hpp): body m is moved by
 // joint m from body m - 1 (the base before body 0). The names are those of
@@ -58,7 +87,7 @@ struct LegBody {
 };
 
 struct LegLayout {
-  const char* kind = "";  // "UPS", "PUS": the config's leg.kind
+  const char* kind = "";  // "UPS", "PUS", "RUS": the config's leg.kind
   std::array<LegBody, kLegBodies> bodies{};
   int cross = 0;          // the Hooke joint's cross: its first joint (about u) moves it
   int actuated = 0;       // the actuated joint
@@ -76,7 +105,8 @@ struct LegInertialBody {
   int body = 0;  // in the leg's chain
   ReferencePoint reference = ReferencePoint::origin;
   double direction = 1.0;
-  AxialBody properties;  // com from the reference point
+  AxialBody properties;  // com from the reference point (axial, point_mass)
+  Body rigid;            // about the reference point (rigid: a body carrying its Hooke joint)
 };
 
 struct LegInertialBodies {

@@ -1,7 +1,7 @@
 // A member of the family as a user describes it (docs/mechanisms.md): a
 // passive serial chain of revolute and prismatic joints from the base to the
 // platform, whose joint coordinates are the robot's coordinates q, and as
-// many actuated legs, UPS or PUS, each ending in a ball joint on the
+// many actuated legs, UPS, PUS or RUS, each ending in a ball joint on the
 // platform. SI units; every vector in the base frame at the home pose unless
 // it says otherwise. Field names are the config file's keys; an empty
 // optional takes the documented default. Model validates it.
@@ -51,23 +51,34 @@ struct FrictionParameters {
 };
 
 // The kinds of leg; each has its kernels in core/src/legs/ (legs.hpp).
-enum class LegKind { ups, pus };
-inline constexpr LegKind kLegKinds[] = {LegKind::ups, LegKind::pus};
+// A rigid body's mass properties as a config gives them (a RUS crank).
+struct RigidBodyParameters {
+  double mass = 0.0;
+  std::optional<Vec3> com;      // base frame at home; default the body's reference point
+  Mat3 inertia = Mat3::Zero();  // about the centre of mass, base axes at home
+};
+
+// The kinds of leg; each has its kernels in core/src/legs/ (legs.hpp).
+enum class LegKind { ups, pus, rus };
+inline constexpr LegKind kLegKinds[] = {LegKind::ups, LegKind::pus, LegKind::rus};
 
 struct LegParameters {
   std::string name;  // "A", "B"...: columns, errors
   LegKind kind = LegKind::ups;
-  Vec3 base = Vec3::Zero();      // UPS: the Hooke joint's centre; PUS: the Hooke centre at zero stroke
+  // UPS: the Hooke joint's centre; PUS: the Hooke centre at zero stroke; RUS: a point on the motor axis
+  Vec3 base = Vec3::Zero();
   Vec3 platform = Vec3::Zero();  // the ball joint's centre from G, platform axes
   Vec3 hooke_axis = Vec3::UnitX();        // the Hooke joint's first axis (normalised)
-  std::optional<Vec3> axis;               // PUS only: the slider's direction (normalised)
+  std::optional<Vec3> axis;               // PUS: the slider's direction; RUS: the motor axis (normalised)
+  std::optional<Vec3> crank_tip;          // RUS only: the Hooke centre at home
   std::optional<double> closed_length;    // UPS only: the length at zero stroke; default the length at home
-  std::optional<double> rod_length;       // PUS only: the rod's length; default |ball - base| at home
+  std::optional<double> rod_length;       // PUS, RUS: the rod's length; default its length at home (zero stroke there)
   std::optional<Vec3> ball_axis;          // platform axes, for the ball-joint angle; default the platform normal
   AxialBodyParameters cylinder;  // UPS: com from the base along the leg
   AxialBodyParameters piston;    // UPS: com from the ball joint back along the leg
   double slider_mass = 0.0;      // PUS
-  AxialBodyParameters rod;       // PUS: com from the Hooke centre along the rod
+  AxialBodyParameters rod;       // PUS, RUS: com from the Hooke centre along the rod
+  std::optional<RigidBodyParameters> crank;  // RUS: turns with the motor
   FrictionParameters friction;   // of its actuator
 };
 

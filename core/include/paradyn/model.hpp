@@ -13,14 +13,6 @@
 
 namespace paradyn {
 
-// Mass properties of a rigid body about its reference point, in base axes
-// at the home pose.
-struct Body {
-  double mass = 0.0;
-  Vec3 com = Vec3::Zero();      // centre of mass - reference point
-  Mat3 inertia = Mat3::Zero();  // about the centre of mass
-};
-
 // One joint of the passive chain at the home pose, and the body it moves.
 struct ChainJoint {
   std::string name;
@@ -35,9 +27,9 @@ struct ChainJoint {
 // An actuated leg: what every kind has, and its kind's own parameters.
 struct Leg {
   std::string name;
-  LegType type;       // the kind's parameters: UpsLeg or PusLeg (legs.hpp)
+  LegType type;       // the kind's parameters: UpsLeg, PusLeg or RusLeg (legs.hpp)
   LegLayout layout;   // its bodies in its chain
-  Vec3 base = Vec3::Zero();        // UPS: the Hooke centre; PUS: the Hooke centre at zero stroke
+  Vec3 base = Vec3::Zero();        // UPS: the Hooke centre; PUS: the Hooke centre at zero stroke; RUS: on the motor axis
   Vec3 platform = Vec3::Zero();    // ball joint from G, platform axes
   Vec3 ball_axis = Vec3::UnitZ();  // platform axes, unit
   // The Hooke joint: first axis u, second axis w0 = unit(n0 x u) at home,

@@ -1,5 +1,5 @@
 // The one place where a leg's kind is chosen: every stage calls its kind's
-// kernel (ups.hpp, pus.hpp) through visit(). A kind without a kernel of the
+// kernel (ups.hpp, pus.hpp, rus.hpp) through visit(). A kind without a kernel of the
 // name called is a compile error. Internal to the core.
 #pragma once
 
@@ -7,6 +7,7 @@
 
 #include "paradyn/model.hpp"
 #include "pus.hpp"
+#include "rus.hpp"
 #include "ups.hpp"
 
 namespace paradyn::legs {
@@ -22,6 +23,7 @@ inline LegType type_of(LegKind kind) {
   switch (kind) {
     case LegKind::ups: return UpsLeg{};
     case LegKind::pus: return PusLeg{};
+    case LegKind::rus: return RusLeg{};
   }
   return UpsLeg{};
 }

@@ -27,8 +27,9 @@ inline LegLayout layout(const PusLeg&) {
 // The kind's keys of LegParameters, defaults resolved and checked; the rod's
 // length by default the leg's at home (the Hooke centre at `base` there).
 inline PusLeg resolve(const PusLeg&, const LegParameters& p, const std::string& key, double home_length,
-                      const Vec3& home_axis) {
+                      const Vec3& home_axis, const Vec3&) {
   using validation::reject;
+  if (p.crank_tip || p.crank) reject(key + (p.crank_tip ? ".crank_tip" : ".crank"), "is for RUS legs");
   if (!p.axis) reject(key + ".axis", "is required for a PUS leg (the slider's direction)");
   if (p.closed_length) reject(key + ".closed_length", "is for UPS legs (a PUS leg's rod has a constant length)");
   PusLeg pus;
@@ -46,6 +47,9 @@ inline PusLeg resolve(const PusLeg&, const LegParameters& p, const std::string& 
   return pus;
 }
 
+// The Hooke joint's first axis is fixed in the slider, which only translates.
+inline constexpr bool carrier_turns(const PusLeg&) { return false; }
+
 inline void zero_terms(const PusLeg& pus, LegChain& c) {
   c.massive = {pus.slider_mass != 0.0, false, pus.rod.mass != 0.0};
   c.rotational = {false, false, has_inertia(pus.rod)};
@@ -56,7 +60,7 @@ inline void zero_terms(const PusLeg& pus, LegChain& c) {
 // |d - lambda s| = l: lambda = s.d - branch sqrt((s.d)^2 - |d|^2 + l^2), the
 // root that is zero at home.
 inline Status close_loop(const PusLeg& pus, const Leg& leg, double degenerate, const Vec3& ball, Vec3& hooke_centre,
-                         Vec3& axis, double& stroke) {
+                         Vec3& axis, double& stroke, Mat3&) {
   const Vec3 d = ball - leg.base;
   const Vec3& s = pus.slider_axis;
   const double along = s.dot(d);
@@ -79,14 +83,15 @@ inline Vec3 home_axis(const PusLeg& pus, const std::string& key, const Leg& leg,
   if (pus.rod_length == (ball - leg.base).norm()) return toward;
   Vec3 centre, axis;
   double stroke = 0.0;
-  if (close_loop(pus, leg, 0.0, ball, centre, axis, stroke) != Status::ok) {
+  Mat3 carrier;
+  if (close_loop(pus, leg, 0.0, ball, centre, axis, stroke, carrier) != Status::ok) {
     validation::reject(key + ".rod_length", "is too short to reach the ball joint from the slider at home", pus.rod_length);
   }
   return axis;
 }
 
 inline void place_bodies(const PusLeg& pus, const Leg& leg, const Vec3& hooke_centre, const Vec3&, const Vec3& n,
-                         const Vec3& second, LegChain& c) {
+                         const Vec3& second, const Mat3&, LegChain& c) {
   c.origin[0] = c.origin[1] = c.origin[2] = hooke_centre;
   c.axis[0] = pus.slider_axis;
   c.axis[1] = leg.hooke_axis;

@@ -26,10 +26,12 @@ inline LegLayout layout(const UpsLeg&) {
 }
 
 // The kind's keys of LegParameters, defaults resolved and checked.
-inline UpsLeg resolve(const UpsLeg&, const LegParameters& p, const std::string& key, double home_length, const Vec3&) {
+inline UpsLeg resolve(const UpsLeg&, const LegParameters& p, const std::string& key, double home_length, const Vec3&,
+                      const Vec3&) {
   using validation::reject;
-  if (p.axis) reject(key + ".axis", "is for PUS legs (a UPS leg's actuator lies along the leg)");
-  if (p.rod_length) reject(key + ".rod_length", "is for PUS legs (a UPS leg's length is its stroke's)");
+  if (p.axis) reject(key + ".axis", "is for PUS and RUS legs (a UPS leg's actuator lies along the leg)");
+  if (p.rod_length) reject(key + ".rod_length", "is for PUS and RUS legs (a UPS leg's length is its stroke's)");
+  if (p.crank_tip || p.crank) reject(key + (p.crank_tip ? ".crank_tip" : ".crank"), "is for RUS legs");
   UpsLeg ups;
   ups.closed_length = p.closed_length.value_or(home_length);
   validation::require_positive(key + ".closed_length", ups.closed_length);
@@ -56,11 +58,14 @@ inline void zero_terms(const UpsLeg& ups, LegChain& c) {
   c.com_at_origin = {true, ups.cylinder.com == 0.0, ups.piston.com == 0.0};
 }
 
+// The Hooke joint's first axis is fixed in the base.
+inline constexpr bool carrier_turns(const UpsLeg&) { return false; }
+
 // eq. (9)-(10): the leg's axis n and stroke lambda32 = |A4 - A1| - closed
 // length, from the ball joint A4. `degenerate`: the length below which the
 // leg has no axis.
 inline Status close_loop(const UpsLeg& ups, const Leg& leg, double degenerate, const Vec3& ball, Vec3& hooke_centre,
-                         Vec3& axis, double& stroke) {
+                         Vec3& axis, double& stroke, Mat3&) {
   const Vec3 d = ball - leg.base;
   const double length = d.norm();
   if (!(length > degenerate)) return Status::degenerate_leg;
@@ -72,7 +77,7 @@ inline Status close_loop(const UpsLeg& ups, const Leg& leg, double degenerate, c
 
 // The bodies at the pose: `second` is the cross's second axis Rot(u, phi10) w0.
 inline void place_bodies(const UpsLeg& ups, const Leg& leg, const Vec3& hooke_centre, const Vec3& ball,
-                         const Vec3& n, const Vec3& second, LegChain& c) {
+                         const Vec3& n, const Vec3& second, const Mat3&, LegChain& c) {
   c.origin[0] = c.origin[1] = hooke_centre;
   c.origin[2] = ball - ups.piston_length * n;  // A3
   c.axis[0] = leg.hooke_axis;
