@@ -13,6 +13,10 @@ Kinds (``MEMBER_KINDS``), after the presets of the conventions:
 * ``hexaglide``: 6-PUS with parallel horizontal sliders, free platform chain;
 * ``pus3_paper_leg``: 3-PUS with the paper's passive P-U leg (z prismatic,
   alpha1 about x, alpha2 about y through G);
+* ``rus_stewart``: 6-RUS, motors about the base circle's tangents, free
+  platform chain;
+* ``delta``: 3-RUS with cranks outwards and down, the platform below kept
+  level by an x, y, z prismatic chain;
 * ``paper``: the paper's robot (docs/mechanism.md) with random parameters, written
   in family keys by ``paper_document``.
 
@@ -30,7 +34,7 @@ import numpy as np
 from pinocchio_family import FamilyReference
 from pinocchio_reference import resolved_parameters
 
-MEMBER_KINDS = ("gough_stewart", "tricept", "hexaglide", "pus3_paper_leg", "paper")
+MEMBER_KINDS = ("gough_stewart", "tricept", "hexaglide", "pus3_paper_leg", "rus_stewart", "delta", "paper")
 
 #: Largest singularity measures (kappa and every leg's) of a member at home.
 HOME_CONDITION_LIMIT = 8.0
@@ -143,6 +147,22 @@ def _pus_leg(rng, name, base, ball, origin, axis):
     leg["hooke_axis"] = _hooke_axis(rng, rod / np.linalg.norm(rod))
     leg["slider"] = {"mass": rng.uniform(0.5, 3.0)}
     leg["rod"] = _rod_table(rng, np.linalg.norm(rod), False)
+    return leg
+
+
+def _rus_leg(rng, name, base, axis, tip, ball, origin):
+    """RUS leg: a motor about ``axis`` through ``base``, its crank to ``tip``, a rod to ``ball``."""
+    rod = origin + ball - tip
+    leg = {"name": name, "kind": "RUS", "base": base, "axis": axis, "crank_tip": tip, "platform": ball}
+    leg["hooke_axis"] = _hooke_axis(rng, rod / np.linalg.norm(rod))
+    crank = tip - base
+    mass = rng.uniform(0.3, 1.5)
+    table = {"mass": mass}
+    _maybe(rng, table, "com", base + rng.uniform(0.2, 0.7) * crank + rng.uniform(-0.02, 0.02, size=3))
+    _maybe(rng, table, "inertia", _random_inertia(rng, 0.002, 0.02))
+    leg["crank"] = table
+    leg["rod"] = _rod_table(rng, np.linalg.norm(rod), False)
+    _maybe(rng, leg, "rod_length", np.linalg.norm(rod) + rng.uniform(-0.01, 0.01))  # the crank turned at home
     return leg
 
 
@@ -268,6 +288,58 @@ def _pus3_paper_leg(rng):
             [-1.0, 1.0]
         )
         legs.append(_pus_leg(rng, "ABC"[number], base, platform_radius * radial, origin, axis))
+    return {
+        "gravity": rng.uniform(5.0, 15.0),
+        "platform": _platform(rng, origin, size),
+        "chain": chain,
+        "leg": legs,
+    }
+
+
+def _rus_stewart(rng):
+    """6-RUS: Gough-Stewart's pairs of base points, each a motor about the base
+    circle's tangent turning its crank inwards; rods up to the platform."""
+    base_radius = rng.uniform(0.5, 0.7)
+    platform_radius = rng.uniform(0.2, 0.3)
+    crank = rng.uniform(0.25, 0.35)
+    origin = np.array([*rng.uniform(-0.03, 0.03, size=2), rng.uniform(0.5, 0.7)])
+    base_half, platform_half = np.radians(rng.uniform(10.0, 20.0, size=2))
+    legs = []
+    for pair in range(3):
+        centre = 2.0 * np.pi * pair / 3.0
+        for side in (1.0, -1.0):
+            angle = centre + side * base_half
+            base = base_radius * _azimuth(angle)
+            axis = np.array([-np.sin(angle), np.cos(angle), rng.uniform(-0.1, 0.1)])
+            tip = base - crank * _azimuth(angle + rng.uniform(-0.2, 0.2)) + [0.0, 0.0, rng.uniform(-0.05, 0.05)]
+            ball = platform_radius * _azimuth(centre + side * (np.pi / 3.0 - platform_half))
+            legs.append(_rus_leg(rng, f"M{len(legs)}", base, axis, tip, ball, origin))
+    return {
+        "gravity": rng.uniform(5.0, 15.0),
+        "platform": _platform(rng, origin, platform_radius),
+        "chain": _free_chain(rng, origin, platform_radius),
+        "leg": legs,
+    }
+
+
+def _delta(rng):
+    """Delta: three motors about the base circle's tangents, cranks outwards
+    and down, the platform below kept level by an x, y, z prismatic chain."""
+    base_radius = rng.uniform(0.15, 0.25)
+    platform_radius = rng.uniform(0.04, 0.08)
+    crank = rng.uniform(0.2, 0.3)
+    origin = np.array([*rng.uniform(-0.03, 0.03, size=2), -rng.uniform(0.5, 0.7)])
+    size = platform_radius
+    chain = [_prismatic(rng, name, axis, home, np.zeros(3), size, False)
+             for name, axis, home in zip("xyz", np.eye(3), origin)]
+    legs = []
+    for number in range(3):
+        angle = 2.0 * np.pi * number / 3.0 + rng.uniform(-0.05, 0.05)
+        base = base_radius * _azimuth(angle)
+        axis = np.array([-np.sin(angle), np.cos(angle), 0.0])
+        down = rng.uniform(0.3, 0.6)
+        tip = base + crank * (np.cos(down) * _azimuth(angle) - np.sin(down) * np.array([0.0, 0.0, 1.0]))
+        legs.append(_rus_leg(rng, "ABC"[number], base, axis, tip, platform_radius * _azimuth(angle), origin))
     return {
         "gravity": rng.uniform(5.0, 15.0),
         "platform": _platform(rng, origin, size),
@@ -409,7 +481,9 @@ def _turned(document, rotation):
     for joint in document["chain"]:
         turn(joint, ("axis", "point", "com"), ("inertia",))
     for leg in document["leg"]:
-        turn(leg, ("base", "platform", "hooke_axis", "axis", "ball_axis"))
+        turn(leg, ("base", "platform", "hooke_axis", "axis", "ball_axis", "crank_tip"))
+        if "crank" in leg:
+            turn(leg["crank"], ("com",), ("inertia",))
     return document
 
 
@@ -437,6 +511,8 @@ _GENERATORS = {
     "tricept": _tricept,
     "hexaglide": _hexaglide,
     "pus3_paper_leg": _pus3_paper_leg,
+    "rus_stewart": _rus_stewart,
+    "delta": _delta,
 }
 
 

@@ -68,7 +68,7 @@ import numpy as np
 import pinocchio as pin
 
 DEFAULT_GRAVITY = 9.81
-LEG_KINDS = ("UPS", "PUS")
+LEG_KINDS = ("UPS", "PUS", "RUS")
 JOINT_KINDS = ("revolute", "prismatic")
 
 # Newton on the loop closure is iterated down to the round-off floor (until
@@ -239,7 +239,7 @@ def resolve_document(document):
         what = f"leg.{name}"
         kind = entry.get("kind")
         if kind not in LEG_KINDS:
-            raise ValueError(f"{what}.kind must be 'UPS' or 'PUS', got {kind!r}")
+            raise ValueError(f"{what}.kind must be 'UPS', 'PUS' or 'RUS', got {kind!r}")
         leg = {
             "name": name,
             "kind": kind,
@@ -249,8 +249,11 @@ def resolve_document(document):
             "ball_axis": _direction(entry.get("ball_axis", (0.0, 0.0, 1.0)), f"{what}.ball_axis"),
         }
         # At home the platform axes are the base axes and the Hooke centre is
-        # the base point (UPS) or the base point at zero stroke (PUS).
-        home_leg = platform["origin"] + leg["platform"] - leg["base"]
+        # the base point (UPS), the base point at zero stroke (PUS) or the
+        # crank's tip (RUS).
+        if kind == "RUS":
+            leg["crank_tip"] = _vector(entry.get("crank_tip"), f"{what}.crank_tip")
+        home_leg = platform["origin"] + leg["platform"] - leg.get("crank_tip", leg["base"])
         home_length = np.linalg.norm(home_leg)
         if home_length == 0.0:
             raise ValueError(f"{what}: the ball joint is at the Hooke centre at home")
@@ -264,6 +267,36 @@ def resolve_document(document):
                 body_table = entry.get(body, {})
                 length = _scalar(body_table, "length", closed, f"{what}.{body}")
                 leg[body] = _rod(body_table, length, f"{what}.{body}") | {"length": length}
+        elif kind == "RUS":
+            leg["axis"] = _direction(entry.get("axis"), f"{what}.axis")
+            crank = leg["crank_tip"] - leg["base"]
+            radial = crank - (crank @ leg["axis"]) * leg["axis"]
+            leg["crank_radius"] = np.linalg.norm(radial)
+            if leg["crank_radius"] < _DEGENERATE:
+                raise ValueError(f"{what}.crank_tip lies on the motor axis")
+            path = np.cross(leg["axis"], radial) / leg["crank_radius"]  # the tip's direction of motion
+            if abs(path @ n0) < _DEGENERATE:
+                raise ValueError(f"{what}: the rod is perpendicular to its crank tip's path at home")
+            leg["branch"] = np.sign(path @ n0)
+            # A rod of another length than the home distance turns the crank
+            # at home to where it reaches, on the same branch.
+            length = _scalar(entry, "rod_length", home_length, what)
+            d = platform["origin"] + leg["platform"] - leg["base"]
+            a, tangent = leg["axis"], np.cross(leg["axis"], radial)
+            A, B = d @ radial, d @ tangent
+            E = (d @ d + crank @ crank - length**2) / 2.0 - (crank @ a) * (d @ a)
+            if A * A + B * B < E * E:
+                raise ValueError(f"{what}.rod_length cannot reach the ball joint from the crank at home")
+            home_stroke = np.arctan2(B, A) - leg["branch"] * np.arccos(E / np.hypot(A, B))
+            leg["home_stroke"] = 0.0 if length == home_length else np.mod(home_stroke + np.pi, 2 * np.pi) - np.pi
+            leg["rod_length"] = length
+            crank_table = entry.get("crank", {})
+            leg["crank"] = {
+                "mass": _mass(crank_table, f"{what}.crank"),
+                "com": _vector(crank_table.get("com", leg["base"]), f"{what}.crank.com"),
+                "inertia": _inertia(crank_table.get("inertia", np.zeros((3, 3))), f"{what}.crank.inertia"),
+            }
+            leg["rod"] = _rod(entry.get("rod", {}), length, f"{what}.rod")
         else:
             leg["axis"] = _direction(entry.get("axis"), f"{what}.axis")
             if abs(leg["axis"] @ n0) < _DEGENERATE:
@@ -414,9 +447,12 @@ class FamilyReference:
         for leg in doc["leg"]:
             name = leg["name"]
             # The leg (rod) axis at home, from the Hooke centre there.
-            home_leg = platform["origin"] + leg["platform"] - leg["base"]
+            home_leg = platform["origin"] + leg["platform"] - leg.get("crank_tip", leg["base"])
             if leg["kind"] == "PUS":
                 home_leg = home_leg - leg["home_stroke"] * leg["axis"]
+            if leg["kind"] == "RUS":  # from the crank tip at the home stroke
+                turn = pin.AngleAxis(leg["home_stroke"], leg["axis"]).matrix()
+                home_leg = platform["origin"] + leg["platform"] - (leg["base"] + turn @ (leg["crank_tip"] - leg["base"]))
             frame = _hooke_frame(leg["hooke_axis"], home_leg / np.linalg.norm(home_leg))
             # n0 in the Hooke frame (u, w0, v) is (-cos beta, 0, sin beta),
             # written so (components within [-1, 1], the w0 one exactly 0)
@@ -448,6 +484,30 @@ class FamilyReference:
                 )
                 joints, tip_length = (cross, cylinder, piston), piston_length
                 home = np.array([0.0, 0.0, np.linalg.norm(home_leg) - closed])
+            elif leg["kind"] == "RUS":
+                # The crank's frame at base, with the base axes at zero stroke
+                # (its coordinate is the stroke); the Hooke frame (u, w0, v),
+                # given at home, at the tip, fixed in the crank: both turned
+                # back from home by the home stroke.
+                crank = model.addJoint(
+                    0, pin.JointModelRevoluteUnaligned(leg["axis"]), pin.SE3(np.eye(3), leg["base"]),
+                    f"{name}_stroke",
+                )
+                back = turn.T
+                crank_table = leg["crank"]
+                model.appendBodyToJoint(
+                    crank,
+                    pin.Inertia(crank_table["mass"], back @ (crank_table["com"] - leg["base"]),
+                                back @ crank_table["inertia"] @ back.T),
+                    pin.SE3.Identity(),
+                )
+                cross = model.addJoint(
+                    crank, pin.JointModelRX(), pin.SE3(back @ frame, leg["crank_tip"] - leg["base"]), f"{name}_u"
+                )
+                rod = model.addJoint(cross, pin.JointModelRY(), pin.SE3.Identity(), f"{name}_w")
+                model.appendBodyToJoint(rod, self._rod_inertia(leg["rod"], axis), pin.SE3.Identity())
+                joints, tip_length = (crank, cross, rod), leg["rod_length"]
+                home = np.array([leg["home_stroke"], 0.0, 0.0])
             else:
                 slider = model.addJoint(
                     0,
@@ -570,6 +630,9 @@ class FamilyReference:
             sin_psi = n @ data.oMi[leg.cross].rotation[:, 2]
             if table["kind"] == "UPS":
                 on_branch = table["closed_length"] + config[leg.index[leg.stroke]] > 0.0
+            elif table["kind"] == "RUS":
+                tip = data.oMi[leg.cross].translation - table["base"]
+                on_branch = table["branch"] * (np.cross(table["axis"], tip) @ n) > 0.0
             else:
                 home_leg = self.document["platform"]["origin"] + table["platform"] - table["base"]
                 on_branch = (table["axis"] @ n) * (table["axis"] @ home_leg) > 0.0
@@ -773,6 +836,8 @@ class FamilyReference:
             else:
                 reach = table["rod_length"]
             columns[:, [leg.phi1, leg.phi2]] /= reach
+            if table["kind"] == "RUS":  # the crank's column over its radius
+                columns[:, leg.stroke] /= table["crank_radius"]
             leg_kappa.append(measure(columns))
         return {
             "kappa": measure(basis[self._stroke_index] * scale),

@@ -19,6 +19,7 @@ import pytest
 from family_members import paper_document
 from pinocchio_family import FamilyReference
 
+from presets import WITH_PAPER
 import paradyn
 from paradyn.calibrate import Noise, PoseMeasurements, calibrate, write_pose_measurements
 from paradyn.calibrate.accuracy import accuracy
@@ -30,7 +31,7 @@ from paradyn.identify import state_samples
 from paradyn.io.config import config_from_document, load_config
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
-PRESETS = ("paper", "gough_stewart", "tricept", "hexaglide", "pus3_paper_leg")
+PRESETS = WITH_PAPER
 NOISE = Noise(stroke=1e-6, position=5e-6, angle=1e-5)
 
 
@@ -46,7 +47,9 @@ def robot_of(document):
 
 
 def home_vector(document, leg):
-    return np.add(document["platform"]["origin"], leg["platform"]) - np.asarray(leg["base"], dtype=float)
+    """From the leg's Hooke centre at zero stroke (a RUS crank's tip) to its ball joint, at home."""
+    return np.add(document["platform"]["origin"], leg["platform"]) - np.asarray(leg.get("crank_tip", leg["base"]),
+                                                                                  dtype=float)
 
 
 def tilted(axis, rng, angle):
@@ -70,6 +73,10 @@ def as_built(document, rng):
             for body in ("cylinder", "piston"):  # as long as the nominal ones: only the geometry moves
                 leg.setdefault(body, {}).setdefault("length", closed)
             leg["closed_length"] = closed + rng.uniform(-5e-4, 5e-4)
+        elif leg["kind"] == "RUS":  # the motor axis off, the crank tip (its radius, offset and zero) off, the rod
+            leg["axis"] = list(tilted(leg["axis"], rng, 1e-3))
+            leg["crank_tip"] = list(np.add(leg["crank_tip"], rng.uniform(-1e-3, 1e-3, 3)))
+            leg["rod_length"] = length + rng.uniform(-5e-4, 5e-4)
         else:
             axis = tilted(leg["axis"], rng, 1e-3)
             leg["base"] = list(np.add(leg["base"], rng.uniform(-5e-4, 5e-4) * axis))  # the slider's zero
@@ -87,15 +94,22 @@ def true_values(geometry, nominal_document, built):
             values |= {f"leg.{name}.{point}.{c}": v for c, v in zip("xyz", leg[point])}
         if leg["kind"] == "UPS":
             values[f"leg.{name}.closed_length"] = leg["closed_length"]
-        else:
-            a0 = np.asarray(nominal["axis"], dtype=float) / np.linalg.norm(nominal["axis"])
-            c = np.eye(3)[np.argmin(np.abs(a0))]
-            e1 = np.cross(a0, c) / np.linalg.norm(np.cross(a0, c))
-            e2 = np.cross(a0, e1)
-            a = np.asarray(leg["axis"])
-            values[f"leg.{name}.axis.tilt_1"] = a @ e1 / (a @ a0)
-            values[f"leg.{name}.axis.tilt_2"] = a @ e2 / (a @ a0)
-            values[f"leg.{name}.rod_length"] = leg["rod_length"]
+            continue
+        a0 = np.asarray(nominal["axis"], dtype=float) / np.linalg.norm(nominal["axis"])
+        c = np.eye(3)[np.argmin(np.abs(a0))]
+        e1 = np.cross(a0, c) / np.linalg.norm(np.cross(a0, c))
+        e2 = np.cross(a0, e1)
+        a = np.asarray(leg["axis"])
+        values[f"leg.{name}.axis.tilt_1"] = a @ e1 / (a @ a0)
+        values[f"leg.{name}.axis.tilt_2"] = a @ e2 / (a @ a0)
+        values[f"leg.{name}.rod_length"] = leg["rod_length"]
+        if leg["kind"] == "PUS":
+            continue
+        # RUS: the motor axis where it crosses the plane across the nominal one through its base.
+        offset = np.subtract(leg["base"], nominal["base"])
+        crossing = offset - (offset @ a0) / (a @ a0) * a
+        values[f"leg.{name}.base.shift_1"], values[f"leg.{name}.base.shift_2"] = crossing @ e1, crossing @ e2
+        values |= {f"leg.{name}.crank_tip.{c}": v for c, v in zip("xyz", leg["crank_tip"])}
     return np.array([values[name] for name in geometry.names])
 
 
@@ -135,14 +149,34 @@ def preset(request):
     return document, built, robot, result, validation
 
 
+def translates(document):
+    """Whether the member's platform only translates (its chain has no revolute joint: the Delta)."""
+    return all(joint["joint"] == "prismatic" for joint in document["chain"])
+
+
 def test_the_calibrated_parameters_are_the_real_ones_within_three_sigma(preset):
     document, built, robot, result, _ = preset
+    if translates(document):  # below
+        assert (~result.identified).sum() == 3 * len(document["leg"])
+        return
     assert result.identified.all()  # a pose measured in the coordinates determines every leg's geometry
     truth = true_values(result.geometry, document, built)
     deviation = np.abs(result.values - truth) / result.sigma
     worst = int(np.argmax(deviation))
     assert deviation.max() < 3.0, f"{result.geometry.names[worst]}: {deviation[worst]:.2f} sigma"
     assert 0.5 < result.chi2 < 2.0  # the residuals are the noise's
+
+
+def test_a_translating_platform_leaves_each_leg_free_to_move_with_its_ball_joint(preset):
+    # Where the platform only translates, a leg moved as a whole with its
+    # ball joint's place on the platform changes no stroke at any pose: three
+    # parameters per leg are held (docs/calibration.md), the others still
+    # determined, and the robot as found still finds the poses (below).
+    document, _, _, result, _ = preset
+    held = np.array(result.geometry.names)[~result.identified]
+    legs = {name.split(".")[1] for name in held}
+    assert len(held) == (3 * len(document["leg"]) if translates(document) else 0)
+    assert legs == ({leg["name"] for leg in document["leg"]} if translates(document) else set())
 
 
 def test_the_calibrated_robot_finds_the_real_poses(preset):

@@ -18,7 +18,7 @@ from test_cli import assert_one_line_error, run
 import paradyn
 from paradyn import schema
 from paradyn.errors import ConfigError
-from paradyn.mechanism import ChainJoint, Leg, Mechanism, Platform, Rod, Slider, Tube
+from paradyn.mechanism import ChainJoint, Crank, Leg, Mechanism, Platform, Rod, Slider, Tube
 
 FAMILY_EXAMPLE = """\
 gravity = 9.81
@@ -144,7 +144,7 @@ def test_absent_keys_take_the_schema_s_defaults_or_the_model_s(tmp_path):
 
 @pytest.mark.parametrize(("data_class", "table"), [
     (Platform, "platform"), (ChainJoint, "chain"), (Leg, "leg"), (Tube, "leg.cylinder"), (Tube, "leg.piston"),
-    (Slider, "leg.slider"), (Rod, "leg.rod"),
+    (Slider, "leg.slider"), (Rod, "leg.rod"), (Crank, "leg.crank"),
 ])
 def test_the_mechanism_s_fields_are_the_schema_s_keys(data_class, table):
     assert [f.name for f in dataclasses.fields(data_class)] == list(schema.keys_in(schema.FAMILY, table))
@@ -209,18 +209,18 @@ LEG_C = '[[leg]]\nname = "C"\nkind = "UPS"\nbase = [0, 1, 0]\nplatform = [0, 0.2
     (FAMILY_EXAMPLE + LEG_C + LEG_C, r"leg\.C: duplicate leg name \(leg\[2\] and leg\[3\]\)"),
     # joint types and leg kinds, and the keys of each
     (replaced(FAMILY_EXAMPLE, 'kind = "PUS"', 'kind = "UPU"'),
-     r'leg\.D\.kind: expected "UPS" or "PUS", got string "UPU"'),
-    (replaced(FAMILY_EXAMPLE, 'kind = "PUS"\n', ""), r'leg\.D\.kind: required \("UPS" or "PUS"\)'),
+     r'leg\.D\.kind: expected "UPS" or "PUS" or "RUS", got string "UPU"'),
+    (replaced(FAMILY_EXAMPLE, 'kind = "PUS"\n', ""), r'leg\.D\.kind: required \("UPS" or "PUS" or "RUS"\)'),
     (replaced(FAMILY_EXAMPLE, 'joint = "revolute"', 'joint = "hinge"'),
      r'chain\.alpha1\.joint: expected "revolute" or "prismatic", got string "hinge"'),
     (replaced(FAMILY_EXAMPLE, "closed_length = 1.5", "closed_length = 1.5\naxis = [0, 0, 1]"),
-     r"leg\.A\.axis: a key of a PUS leg, not of this UPS one"),
+     r"leg\.A\.axis: a key of a PUS or RUS leg, not of this UPS one"),
     (replaced(FAMILY_EXAMPLE, "slider = { mass = 2.0 }", "piston = { mass = 2.0 }"),
      r"leg\.D\.piston: a key of a UPS leg, not of this PUS one"),
     (replaced(FAMILY_EXAMPLE, "slider = { mass = 2.0 }", "closed_length = 1.0"),
      r"leg\.D\.closed_length: a key of a UPS leg, not of this PUS one"),
     (replaced(FAMILY_EXAMPLE, "closed_length = 1.5", "closed_length = 1.5\nrod_length = 1.5"),
-     r"leg\.A\.rod_length: a key of a PUS leg, not of this UPS one"),
+     r"leg\.A\.rod_length: a key of a PUS or RUS leg, not of this UPS one"),
     # required keys
     (replaced(FAMILY_EXAMPLE, "hooke_axis = [1.0, 0.0, 0.0]\nclosed", "closed"), r"leg\.A\.hooke_axis: required"),
     (replaced(FAMILY_EXAMPLE, "axis = [0.0, 0.0, 1.0]\nhooke", "hooke"), r"leg\.D\.axis: required for a PUS leg"),
@@ -284,17 +284,17 @@ def family_documents(draw):
     chain = []
     for name in draw(NAMES):
         joint = draw(st.sampled_from(["revolute", "prismatic"]))
-        keys = {n: k for n, k in schema.keys_in(schema.FAMILY, "chain").items() if k.only_for in (None, joint)}
+        keys = {n: k for n, k in schema.keys_in(schema.FAMILY, "chain").items() if k.applies_to(joint)}
         entry = {"name": name, "joint": joint}
         entry.update(optional_values(draw, keys, ("point",) if joint == "revolute" else ()))
         chain.append(entry)
     legs = []
     for name in draw(NAMES):
-        kind = draw(st.sampled_from(["UPS", "PUS"]))
-        keys = {n: k for n, k in schema.keys_in(schema.FAMILY, "leg").items() if k.only_for in (None, kind)}
+        kind = draw(st.sampled_from(schema.keys_in(schema.FAMILY, "leg")["kind"].choices))
+        keys = {n: k for n, k in schema.keys_in(schema.FAMILY, "leg").items() if k.applies_to(kind)}
         entry = {"name": name.upper(), "kind": kind}
-        entry.update(optional_values(draw, keys, ("axis",) if kind == "PUS" else ()))
-        for table in ("cylinder", "piston") if kind == "UPS" else ("slider", "rod"):
+        entry.update(optional_values(draw, keys, tuple(n for n, k in keys.items() if k.required_by(kind))))
+        for table in (n for n, k in keys.items() if k.kind == "table" and k.only_for):  # the kind's own bodies
             if draw(st.booleans()):
                 entry[table] = optional_values(draw, schema.keys_in(schema.FAMILY, f"leg.{table}"))
         legs.append(entry)
@@ -354,10 +354,10 @@ def test_any_valid_family_document_is_read_as_written(tmp_path, document):
         assert joint.joint == entry["joint"]
         assert_read_as_written(joint, entry, schema.keys_in(schema.FAMILY, "chain"))
     for leg, entry in zip(mechanism.legs, document["leg"]):
-        own = {n: k for n, k in schema.keys_in(schema.FAMILY, "leg").items() if k.only_for in (None, entry["kind"])}
+        own = {n: k for n, k in schema.keys_in(schema.FAMILY, "leg").items() if k.applies_to(entry["kind"])}
         assert_read_as_written(leg, entry, own)
         for name, key in schema.keys_in(schema.FAMILY, "leg").items():
-            if key.only_for not in (None, entry["kind"]):
+            if not key.applies_to(entry["kind"]):
                 assert getattr(leg, name) is None, name  # the other kind's keys
             elif key.kind == "table":
                 assert_read_as_written(getattr(leg, name), entry.get(name, {}),
@@ -377,7 +377,7 @@ def faulty_documents(draw):
     where = f"{array}.{entry['name']}"
     fault = draw(st.sampled_from(FAULTS))
     selector = schema.ENTRY_TYPES[array]
-    keys = {n: k for n, k in schema.keys_in(schema.FAMILY, array).items() if k.only_for in (None, entry[selector])}
+    keys = {n: k for n, k in schema.keys_in(schema.FAMILY, array).items() if k.applies_to(entry[selector])}
     if fault == "wrong type":
         name = draw(st.sampled_from([n for n, k in keys.items() if k.kind in VALUES]))
         entry[name] = draw(st.sampled_from(["text", True, [1.0, 2.0], {"a": 1.0}]))
@@ -387,13 +387,13 @@ def faulty_documents(draw):
         entry[name] = 1.0
         return document, f"{where}.{name}"
     if fault == "missing required":
-        required = [n for n, k in keys.items() if k.required or k.required_for == entry[selector]]
+        required = [n for n, k in keys.items() if k.required or k.required_by(entry[selector])]
         name = draw(st.sampled_from(required))
         del entry[name]
         return document, f"{array}[{i}].name" if name == "name" else f"{where}.{name}"
     if fault == "other kind":
         other = [n for n, k in schema.keys_in(schema.FAMILY, array).items()
-                 if k.only_for not in (None, entry[selector])]
+                 if not k.applies_to(entry[selector])]
         if not other:  # chain joints have no kind-specific keys: give a bad joint type instead
             entry[selector] = "spherical"
             return document, f"{where}.{selector}"
@@ -448,7 +448,7 @@ def test_the_commands_refuse_a_member_they_cannot_build_and_write_nothing(tmp_pa
 def test_a_bad_family_config_from_the_cli_is_one_line_and_writes_nothing(tmp_path, capsys):
     config = write(tmp_path, replaced(FAMILY_EXAMPLE, 'kind = "PUS"', 'kind = "PPS"'))
     assert_one_line_error(*run(capsys, "run", config, "--out", tmp_path / "out"),
-                          f'{config}: leg.D.kind: expected "UPS" or "PUS", got string "PPS"')
+                          f'{config}: leg.D.kind: expected "UPS" or "PUS" or "RUS", got string "PPS"')
     assert not (tmp_path / "out").exists()
 
 

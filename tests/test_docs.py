@@ -22,6 +22,7 @@ from dataclasses import fields
 import numpy as np
 import pytest
 
+import presets
 import paradyn
 from paradyn import schema
 from paradyn.io.config import Trajectory
@@ -34,6 +35,11 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs"
 EXAMPLES = ROOT / "examples"
 PRESETS = sorted(path.stem for path in EXAMPLES.glob("*.toml") if path.stem != "paper")
+
+
+def test_the_tests_list_every_preset():
+    """tests/presets.py's list, which the tests run, is the examples' configs."""
+    assert sorted(presets.PRESETS) == PRESETS
 GENERATED = re.compile(r"(<!-- generated: ([\w.]+) -->\n)(.*?)(<!-- end generated -->)", re.DOTALL)
 
 # The columns of results.csv and reactions.csv that are not outputs of the model: unit and meaning.
@@ -131,7 +137,7 @@ def _paper_parameters():
 def _default(key):
     """The default column of a key's row; a derived number with its value for the paper's robot."""
     if key.required_for:  # and derived for the others
-        return f"required for {key.required_for}" + (f"; derived: {key.derived}" if key.derived else "")
+        return f"required for {' and '.join(key.required_for)}" + (f"; derived: {key.derived}" if key.derived else "")
     if key.derived:
         value = getattr(_paper_parameters(), key.flat) if key.flat else None
         return f"derived: {key.derived}" + (f" ({value:.5g})" if isinstance(value, float) else "")
@@ -151,7 +157,7 @@ def keys_table(keys):
     rows = ["| key | type | unit | default | meaning |", "| --- | --- | --- | --- | --- |"]
     for key in keys:
         kind = schema.KINDS[key.kind] + (f", {key.constraint}" if key.constraint else "")
-        kind += f", {key.only_for} only" if key.only_for else ""
+        kind += f", {' and '.join(key.only_for)} only" if key.only_for else ""
         meaning = f"`{key.symbol}`, {key.meaning}" if key.symbol else key.meaning
         rows.append(f"| `{key.path}` | {kind} | {key.unit} | {_cell(_default(key))} | {_cell(meaning)} |")
     return "\n".join(rows) + "\n"

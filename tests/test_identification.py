@@ -28,6 +28,7 @@ import pytest
 from family_members import MEMBER_KINDS, random_member
 from scipy.interpolate import CubicSpline
 
+from presets import WITH_PAPER
 import paradyn
 from paradyn.cli import main
 from paradyn.identify import base_parameters, measured_run, state_samples, write_measurements
@@ -165,7 +166,7 @@ def test_identify_prints_both_residuals(experiment, capsys):
 
 # The base parameters.
 
-PRESETS = ("paper", "gough_stewart", "tricept", "hexaglide", "pus3_paper_leg")
+PRESETS = WITH_PAPER
 
 
 def robots():
@@ -192,8 +193,8 @@ def test_base_parameters_give_the_forces_at_unseen_states(name, robot):
     yb = base.regressor(y).reshape(-1, base.count)
     singular = np.linalg.svd(yb / np.linalg.norm(yb, axis=0), compute_uv=False)
     assert singular[-1] > 1e-7 * singular[0]
-    for unidentified in base.unidentifiable:
-        assert np.abs(y[..., base.names.index(unidentified)]).max() == 0.0
+    for unidentified in base.unidentifiable:  # no effect, to round-off (a crank's axis along no base axis)
+        assert np.abs(y[..., base.names.index(unidentified)]).max() <= 1e-14 * np.abs(y).max()
 
 
 def test_what_no_motion_identifies_is_mechanics():

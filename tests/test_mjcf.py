@@ -40,12 +40,13 @@ import pytest
 from family_members import random_paper_parameters
 from scipy.interpolate import CubicSpline
 
+from presets import WITH_PAPER
 import paradyn
 from paradyn.cli import main
 from paradyn.export import mjcf as export
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
-PRESETS = ("paper", "gough_stewart", "tricept", "hexaglide", "pus3_paper_leg")
+PRESETS = WITH_PAPER
 HOME_CLOSURE = 1e-9  # m
 DYNAMICS_RELATIVE = 1e-9  # of the largest entry of M, of g
 TRACKING = (2e-3, math.radians(0.2))  # m, rad
@@ -74,8 +75,9 @@ class Member:
         home_strokes = robot.evaluate_one(robot.home, np.zeros(k), np.zeros(k))["stroke"]
         # Each leg joint: (leg, MuJoCo's joint, paradyn's output of its value, its value at home).
         self.leg_joints = []
-        for i, (leg, kind) in enumerate(zip(robot.legs, robot.leg_kinds)):
-            parts = ("cross", "cylinder", "piston") if kind == "UPS" else ("cross", "rod", "slider")
+        for i, leg in enumerate(robot.legs):
+            layout = robot.model.leg(i)  # which of the leg's bodies each Hooke angle and the stroke move
+            parts = [layout.bodies[m][0] for m in (layout.cross, layout.cross + 1, layout.actuated)]
             for part, output, home in zip(parts, ("phi10", "phi21", "stroke"), (0.0, 0.0, home_strokes[i])):
                 self.leg_joints.append((i, model.joint(f"{leg}_{part}"), output, home))
 
@@ -175,13 +177,16 @@ def test_the_model_is_the_tree_of_the_conventions(member):
     for name, kind in zip(robot.coordinates, robot.joint_types):
         assert model.joint(name).type == (hinge if kind == "revolute" else slide)
     for i, (leg, kind) in enumerate(zip(robot.legs, robot.leg_kinds)):
-        types = {"cross": hinge, "cylinder": hinge, "piston": slide} if kind == "UPS" else {
-            "slider": slide, "cross": hinge, "rod": hinge}
+        types, actuated = {  # each kind's MuJoCo joints, and the one its motor drives
+            "UPS": ({"cross": hinge, "cylinder": hinge, "piston": slide}, "piston"),
+            "PUS": ({"slider": slide, "cross": hinge, "rod": hinge}, "slider"),
+            "RUS": ({"crank": hinge, "cross": hinge, "rod": hinge}, "crank"),
+        }[kind]
         for part, joint_type in types.items():
             assert model.joint(f"{leg}_{part}").type == joint_type
         actuator = model.actuator(leg)
         assert actuator.trntype == mujoco.mjtTrn.mjTRN_JOINT
-        assert actuator.trnid[0] == model.joint(f"{leg}_{'piston' if kind == 'UPS' else 'slider'}").id
+        assert actuator.trnid[0] == model.joint(f"{leg}_{actuated}").id
         assert actuator.gear[0] == 1.0 and np.all(actuator.gear[1:] == 0.0)
         assert actuator.ctrllimited == 0 and actuator.forcelimited == 0
         assert model.eq_type[i] == mujoco.mjtEq.mjEQ_CONNECT and model.eq_objtype[i] == mujoco.mjtObj.mjOBJ_SITE
@@ -253,17 +258,21 @@ def test_the_negligible_masses_do_not_matter(monkeypatch, member):
         assert relative(gravity10, gravity) / 9 < DYNAMICS_RELATIVE / 10
 
 
-def test_mujoco_follows_the_paper_open_loop(paper):
+@pytest.mark.parametrize("name", ["paper", "rus_stewart", "delta"])
+def test_mujoco_follows_the_motion_open_loop(name):
     """Eq. (5) within 2 mm and 0.2 deg under paradyn's feed-forward forces
-    (examples/paper.toml's samples, a cubic spline in time, each step's
-    control at its middle), RK4 at 0.1 ms, in windows of 1 s (see the
-    module's description); the loops stay closed to 1e-8 m."""
+    (the preset's samples, a cubic spline in time, each step's control at
+    its middle), RK4 at 0.1 ms, in windows of 1 s (see the module's
+    description); the loops stay closed to 1e-8 m. The paper's hydraulic
+    legs, and the RUS presets' motors, whose torques (N m) drive MuJoCo's
+    crank hinges."""
+    paper = preset(name)
     robot, model, data = paper.robot, paper.model, paper.data
     trajectory = paper.trajectory
     samples = paper.motion(np.linspace(0.0, trajectory.duration, trajectory.samples))
     force = CubicSpline(samples.t, robot.run(samples).force)
     step = model.opt.timestep
-    per_window = round(WINDOW / step)
+    per_window = round(min(WINDOW, trajectory.duration) / step)
     prismatic = np.array(robot.joint_types) == "prismatic"
     worst = np.zeros(2)
     for start in np.arange(0.0, trajectory.duration - step, WINDOW):
@@ -278,7 +287,7 @@ def test_mujoco_follows_the_paper_open_loop(paper):
             q[n] = data.qpos[paper.chain_qpos]
             gap = max(gap, np.abs(data.efc_pos).max())
         error = np.abs(q + robot.home - paper.motion(times).q)
-        worst = np.maximum(worst, (error[:, prismatic].max(), error[:, ~prismatic].max()))
+        worst = np.maximum(worst, [error[:, kind].max(initial=0.0) for kind in (prismatic, ~prismatic)])
         assert gap < GAP
     assert worst[0] < TRACKING[0] and worst[1] < TRACKING[1], f"{worst[0] * 1e3:.3g} mm, {np.degrees(worst[1]):.3g} deg"
 

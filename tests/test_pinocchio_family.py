@@ -99,9 +99,10 @@ def chain_poses(document, q):
 def hooke_frame(leg):
     """``u, w0, v`` and the home axis ``n0`` of a leg (the conventions).
 
-    At home the Hooke centre is the base point for both kinds.
+    At home the Hooke centre is the base point (UPS), on the slider at the home stroke (PUS) or the
+    crank tip at the home stroke (RUS).
     """
-    n0 = leg["ball_home"] - leg["base"]
+    n0 = leg["ball_home"] - leg_axis(leg, leg["ball_home"], leg.get("home_stroke", 0.0))[0]
     n0 /= np.linalg.norm(n0)
     u = leg["hooke_axis"]
     w0 = np.cross(n0, u)
@@ -115,9 +116,21 @@ def legs_of(reference):
     return [leg | {"ball_home": origin + leg["platform"]} for leg in reference.document["leg"]]
 
 
+def crank_turn(leg, stroke):
+    """The rotation of the body carrying the Hooke joint from home: a RUS crank's, by its angle
+    less its home angle; else none."""
+    return rotation_about(leg["axis"], stroke - leg["home_stroke"]) if leg["kind"] == "RUS" else np.eye(3)
+
+
 def leg_axis(leg, ball, stroke):
-    """Hooke centre and unit leg axis: UPS from the base, PUS from base + stroke axis."""
-    centre = leg["base"] if leg["kind"] == "UPS" else leg["base"] + stroke * leg["axis"]
+    """Hooke centre and unit leg axis: UPS from the base, PUS from base + stroke axis, RUS
+    from the crank tip turned by the stroke about the motor axis."""
+    if leg["kind"] == "UPS":
+        centre = leg["base"]
+    elif leg["kind"] == "PUS":
+        centre = leg["base"] + stroke * leg["axis"]
+    else:
+        centre = leg["base"] + rotation_about(leg["axis"], stroke) @ (leg["crank_tip"] - leg["base"])
     axis = ball - centre
     return centre, axis / np.linalg.norm(axis)
 
@@ -283,14 +296,24 @@ def test_geometry_matches_the_written_model(member):
             d = ball - leg["base"]
             if leg["kind"] == "UPS":
                 stroke = np.linalg.norm(d) - leg["closed_length"]
+            elif leg["kind"] == "RUS":
+                # A cos + B sin = E for the crank tip's circle, the root whose rod leans as at home.
+                a, crank = leg["axis"], leg["crank_tip"] - leg["base"]
+                radial = crank - (crank @ a) * a
+                A, B = d @ radial, d @ np.cross(a, radial)
+                E = (d @ d + crank @ crank - leg["rod_length"] ** 2) / 2.0 - (crank @ a) * (d @ a)
+                stroke = np.arctan2(B, A) - leg["branch"] * np.arccos(E / np.hypot(A, B))
+                stroke = np.mod(stroke + np.pi, 2.0 * np.pi) - np.pi
             else:
                 s_d = leg["axis"] @ d
                 sigma = np.sign(leg["axis"] @ (leg["ball_home"] - leg["base"]))
                 stroke = s_d - sigma * np.sqrt(s_d**2 - d @ d + leg["rod_length"] ** 2)
             assert result["stroke"][i] == pytest.approx(stroke, abs=1e-13)
-            # n = -cos(psi) u - sin(psi) sin(phi1) w0 + sin(psi) cos(phi1) v, sin(psi) > 0.
+            # n = C (-cos(psi) u - sin(psi) sin(phi1) w0 + sin(psi) cos(phi1) v), sin(psi) > 0,
+            # C the crank's turn (RUS).
             u, w0, v, n0 = hooke_frame(leg)
             _, n = leg_axis(leg, ball, stroke)
+            n = crank_turn(leg, stroke).T @ n
             psi = np.arctan2(np.hypot(n @ w0, n @ v), -(n @ u))
             beta = np.arctan2(n0 @ v, -(n0 @ u))
             assert result["phi10"][i] == pytest.approx(np.arctan2(-(n @ w0), n @ v), abs=1e-13)
@@ -308,7 +331,7 @@ def test_home_pose(member):
         home = (
             np.linalg.norm(leg["ball_home"] - leg["base"]) - leg["closed_length"]
             if leg["kind"] == "UPS"
-            else 0.0
+            else leg.get("home_stroke", 0.0)  # a rod of its own length moves the slider or crank at home
         )
         assert result["stroke"][i] == pytest.approx(home, abs=1e-15)
     np.testing.assert_allclose(result["phi10"], 0.0, atol=1e-15)
@@ -470,6 +493,16 @@ def bodies(reference, q, result):
                 [(cylinder["mass"], centre + cylinder["com"] * n, _axisymmetric(cylinder, n))],
                 [(piston["mass"], ball - piston["com"] * n, _axisymmetric(piston, n))],
             )
+        elif leg["kind"] == "RUS":
+            rod, crank = leg["rod"], leg["crank"]
+            turn = crank_turn(leg, stroke)
+            body_points = (leg["base"], centre, centre)
+            parts = (
+                [(crank["mass"], leg["base"] + turn @ (crank["com"] - leg["base"]),
+                  turn @ crank["inertia"] @ turn.T)],
+                [],
+                [(rod["mass"], centre + rod["com"] * n, _axisymmetric(rod, n))],
+            )
         else:
             rod = leg["rod"]
             body_points = (centre, centre, centre)
@@ -548,18 +581,20 @@ def test_reactions_have_no_component_along_free_directions(member):
             rotation = next_rotation
         for i, leg in enumerate(legs_of(reference)):
             u, w0, _, _ = hooke_frame(leg)
-            w = rotation_about(u, result["phi10"][i]) @ w0
+            turn = crank_turn(leg, result["stroke"][i])
+            w = turn @ rotation_about(u, result["phi10"][i]) @ w0
+            u = turn @ u
             _, n = leg_axis(leg, result["ball_joint"][i], result["stroke"][i])
             forces, moments = result["leg_joint_force"][i], result["leg_joint_moment"][i]
             if leg["kind"] == "UPS":
-                revolute, prismatic, axis = ((0, u), (1, w)), 2, n
+                revolute, actuated, axis = ((0, u), (1, w)), forces[2], n
+            elif leg["kind"] == "RUS":  # the motor's torque about its axis
+                revolute, actuated, axis = ((1, u), (2, w)), moments[0], leg["axis"]
             else:
-                revolute, prismatic, axis = ((1, u), (2, w)), 0, leg["axis"]
+                revolute, actuated, axis = ((1, u), (2, w)), forces[0], leg["axis"]
             for j, hinge in revolute:
                 assert abs(moments[j] @ hinge) < EXACT_RELATIVE * scale * reference._length_scale
-            assert forces[prismatic] @ axis == pytest.approx(
-                result["force"][i], abs=EXACT_RELATIVE * scale
-            )
+            assert actuated @ axis == pytest.approx(result["force"][i], abs=EXACT_RELATIVE * scale)
 
 
 # --------------------------------------------------------------------------

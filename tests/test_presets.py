@@ -11,10 +11,11 @@ import tomllib
 import numpy as np
 import pytest
 
+from presets import PRESETS as FAMILY_PRESETS
 from paradyn.limits import Limits
 
 EXAMPLES = pathlib.Path(__file__).resolve().parent.parent / "examples"
-PRESETS = ["gough_stewart.toml", "tricept.toml", "hexaglide.toml", "pus3_paper_leg.toml"]
+PRESETS = [f"{name}.toml" for name in FAMILY_PRESETS]
 IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 
@@ -43,13 +44,17 @@ def problems(doc):
     origin = np.array(platform.get("origin", [0.0, 0.0, 0.0]), dtype=float)
     for leg in legs:
         ball = origin + np.array(leg["platform"], dtype=float)
-        n0 = unit(ball - np.array(leg["base"], dtype=float))
-        if leg.get("kind") not in ("UPS", "PUS"):
+        n0 = unit(ball - np.array(leg.get("crank_tip", leg["base"]), dtype=float))  # from the Hooke centre at home
+        if leg.get("kind") not in ("UPS", "PUS", "RUS"):
             found.append(f"leg.{leg['name']}: kind {leg.get('kind')!r}")
         elif np.linalg.norm(np.cross(n0, unit(leg["hooke_axis"]))) < 0.3:
             found.append(f"leg.{leg['name']}: hooke_axis near the leg")
         if leg.get("kind") == "PUS" and abs(unit(leg["axis"]) @ n0) < 0.3:
             found.append(f"leg.{leg['name']}: rod near perpendicular to its slider")
+        if leg.get("kind") == "RUS":
+            crank = np.array(leg["crank_tip"], dtype=float) - np.array(leg["base"], dtype=float)
+            if abs(unit(np.cross(unit(leg["axis"]), crank)) @ n0) < 0.3:
+                found.append(f"leg.{leg['name']}: rod near perpendicular to its crank tip's path")
     trajectory = doc.get("trajectory", {})
     amplitudes = {key[: -len("_amplitude")]: value for key, value in trajectory.items()
                   if key.endswith("_amplitude")}

@@ -15,13 +15,14 @@ import numpy as np
 import pytest
 from family_members import MEMBER_KINDS, random_member, random_motion
 
+from presets import WITH_PAPER
 import paradyn
 from paradyn.cli import main as cli_main
 from paradyn.io.config import config_from_document
 from paradyn.mechanism import Friction
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
-PRESETS = ["paper.toml", "gough_stewart.toml", "tricept.toml", "hexaglide.toml", "pus3_paper_leg.toml"]
+PRESETS = [f"{name}.toml" for name in WITH_PAPER]
 
 
 def with_friction(robot, rng):

@@ -1,6 +1,7 @@
 """paradyn: kinematics and dynamics of parallel robots with a passive chain
-and UPS or PUS legs (the Gough-Stewart platform, the Tricept, the Hexaglide,
-and the 3-DOF robot with prismatic actuators of Zhang & Staicu).
+and UPS, PUS or RUS legs (the Gough-Stewart platform, the Tricept, the
+Hexaglide, the 6-RUS motion platform, the Delta robot, and the 3-DOF robot
+with prismatic actuators of Zhang & Staicu).
 
 Give the robot's dimensions and masses and a motion of its coordinates; get,
 at every instant, every joint's position, velocity and acceleration, the

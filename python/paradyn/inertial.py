@@ -13,7 +13,8 @@ point and every actuator's friction, in the config's own terms
 - each leg's axisymmetric body (``leg.X.cylinder``, ``.piston``, ``.rod``):
   ``m``, ``mc`` (``c`` as the config's ``com``: the piston's from the ball
   joint back along the leg), ``I_transverse`` (about the reference point
-  on the axis), ``I_axial``; a PUS slider's ``m``;
+  on the axis), ``I_axial``; a PUS slider's ``m``; a RUS crank's ten, as
+  a chain body's, about the leg's ``base`` on the motor axis;
 - each leg's actuator friction: ``leg.X.friction.viscous``, ``.coulomb``.
 
 :func:`mechanism_with` turns a ``pi`` back into a description the model
@@ -76,6 +77,12 @@ def mechanism_with(model, values) -> _core.Mechanism:
                 platform = mechanism.platform
                 platform.mass, platform.com, platform.inertia = mass, com, inertia
                 mechanism.platform = platform
+            elif where == "leg":  # a RUS crank, about the leg's base point
+                leg_name, _, body = what.partition(".")
+                leg = legs[by_leg[leg_name]]
+                part = _core.RigidBodyParameters()
+                part.mass, part.com, part.inertia = mass, np.asarray(leg.base) + com, inertia
+                setattr(leg, body, part)
             else:
                 j = joints[what]
                 point = np.asarray(model.joint(j).point)
@@ -117,4 +124,12 @@ def _rigid(group, own):
     c = np.zeros(3) if c is None else c
     xx, xy, xz, yy, yz, zz = own[4:]
     about = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
-    return mass, c, about - mass * (c @ c * np.eye(3) - np.outer(c, c))
+    shift = mass * (c @ c * np.eye(3) - np.outer(c, c))
+    inertia = about - shift
+    # The subtraction leaves round-off of the shift's size: a body whose
+    # inertia about its centre is zero (a point mass) may come out with a
+    # principal moment of -1e-18. Such moments are zero.
+    moments, axes = np.linalg.eigh(inertia)
+    if moments[0] < 0.0 and moments[0] > -1e-12 * np.abs(shift).max():
+        inertia = axes @ np.diag(np.maximum(moments, 0.0)) @ axes.T
+    return mass, c, inertia

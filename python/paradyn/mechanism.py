@@ -3,7 +3,7 @@
 Plain, frozen data, checked for types and structure by the config reader
 (:func:`paradyn.load_config`) and for geometry by the C++ model: a passive
 chain of revolute and prismatic joints, whose coordinates are ``q``, from
-the base to the platform, and as many actuated legs of kind UPS or PUS,
+the base to the platform, and as many actuated legs of kind UPS, PUS or RUS,
 each ending in a ball joint on the platform. Field names are the config's
 keys (:data:`paradyn.schema.FAMILY`); SI units. A field that is None takes
 the default the model derives, as the schema says (``Key.derived``).
@@ -122,7 +122,7 @@ class Slider:
 
 @dataclass(frozen=True)
 class Rod:
-    """A PUS leg's rod, of fixed length, from the Hooke centre to the ball joint.
+    """A PUS or RUS leg's rod, of fixed length, from the Hooke centre to the ball joint.
 
     Attributes
     ----------
@@ -141,6 +141,27 @@ class Rod:
     com: float | None
     inertia_transverse: float | None
     inertia_axial: float
+
+
+@dataclass(frozen=True)
+class Crank:
+    """A RUS leg's crank, a rigid body turning with its motor (rotor and
+    gearbox inertia about the axis included).
+
+    Attributes
+    ----------
+    mass : float
+        kg.
+    com : Vector or None
+        Centre of mass, base frame at home (m); None: the leg's `base`, on
+        the motor axis.
+    inertia : Matrix
+        About the centre of mass, base axes at home (kg m^2).
+    """
+
+    mass: float
+    com: Vector | None
+    inertia: Matrix
 
 
 @dataclass(frozen=True)
@@ -172,15 +193,19 @@ class Leg:
     ----------
     name : str
         The leg's name (columns ``stroke_NAME``, ``force_NAME``...).
-    kind : {"UPS", "PUS"}
+    kind : {"UPS", "PUS", "RUS"}
         UPS: Hooke joint at `base`, actuated prismatic joint, ball joint.
         PUS: actuated slider along `axis`, Hooke joint, rod, ball joint.
+        RUS: motor about `axis` turning a crank, Hooke joint at its tip,
+        rod, ball joint.
     base : Vector
-        The Hooke joint's centre (PUS: at zero stroke), base frame (m).
+        The Hooke joint's centre (PUS: at zero stroke; RUS: a point on the
+        motor axis), base frame (m).
     platform : Vector
         The ball joint's centre from ``G``, platform axes (m).
     hooke_axis : Vector
-        The Hooke joint's first axis, fixed in the base (UPS) or the slider (PUS).
+        The Hooke joint's first axis at home, fixed in the base (UPS), the
+        slider (PUS) or the crank (RUS).
     ball_axis : Vector
         Platform axes; for the ball joint's angle only.
     closed_length : float or None
@@ -189,14 +214,20 @@ class Leg:
     cylinder, piston : Tube or None
         UPS: its two bodies; None for a PUS leg.
     axis : Vector or None
-        PUS: the slider's direction, fixed in the base; None for a UPS leg.
+        PUS: the slider's direction; RUS: the motor axis (the crank angle
+        turns about it); fixed in the base. None for a UPS leg.
     rod_length : float or None
         PUS: the rod's length (m); None: the distance from `base` to the
         ball joint at home (the stroke is zero there), and for a UPS leg.
     slider : Slider or None
         PUS: its slider; None for a UPS leg.
     rod : Rod or None
-        PUS: its rod; None for a UPS leg.
+        PUS, RUS: its rod; None for a UPS leg.
+    crank_tip : Vector or None
+        RUS: the Hooke centre at home, at the crank's tip (m); None for the
+        other kinds.
+    crank : Crank or None
+        RUS: its crank; None for the other kinds.
     friction : Friction
         Its actuator's friction; none by default.
     actuator : LegActuator
@@ -217,6 +248,8 @@ class Leg:
     rod_length: float | None
     slider: Slider | None
     rod: Rod | None
+    crank_tip: Vector | None = None
+    crank: Crank | None = None
     friction: Friction = Friction()
     actuator: LegActuator = LegActuator()
 

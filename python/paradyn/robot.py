@@ -55,6 +55,22 @@ named."""
 METHODS = _core.METHODS
 
 
+ACTUATOR_UNITS = {
+    "prismatic": {"stroke": "m", "stroke_rate": "m/s", "stroke_accel": "m/s²", "force": "N", "friction": "N"},
+    "revolute": {"stroke": "rad", "stroke_rate": "rad/s", "stroke_accel": "rad/s²", "force": "N m",
+                 "friction": "N m"},
+}
+"""The units of an actuator's outputs by the joint it drives: a slide's
+stroke (m) and force (N), a motor's crank angle (rad) and torque (N m)."""
+
+
+def actuator_unit(actuator_joints, key):
+    """The unit of output `key` (``"stroke"``, ``"force"``...) over actuators
+    driving `actuator_joints` (:attr:`Robot.actuator_joints`): ``"N"``, or
+    ``"N or N m"`` when they differ."""
+    return " or ".join(dict.fromkeys(ACTUATOR_UNITS[joint][key] for joint in actuator_joints))
+
+
 class Results(Mapping):
     """Named arrays of one evaluation, by key (``res["force"]``) or attribute
     (``res.force``). Batch results have a leading sample axis of length N;
@@ -62,12 +78,14 @@ class Results(Mapping):
     and the motion ``q, qd, qdd`` that produced them are included."""
 
     def __init__(self, arrays: dict[str, np.ndarray], *, coordinates=("z", "alpha1", "alpha2"), legs=("A", "B", "C"),
-                 limit_report=None):
+                 limit_report=None, actuator_joints=None):
         self._arrays = arrays
         self.coordinates = tuple(coordinates)
         """The names of the coordinates, in the order of every axis "coordinate"."""
         self.legs = tuple(legs)
         """The legs' names, in the order of every axis "leg"."""
+        self.actuator_joints = ("prismatic",) * len(self.legs) if actuator_joints is None else actuator_joints
+        """The joint each actuator drives, in leg order: their units (:data:`ACTUATOR_UNITS`)."""
         self.limit_report = limit_report
         """With ``limits=``: the core's report of the samples past each limit."""
 
@@ -146,6 +164,8 @@ class Robot:
         model = self._model
         self._coordinates = tuple(model.coordinate_names)
         self._legs = tuple(model.leg_names)
+        self._actuator_joints = tuple(leg_bodies[actuated][1] for leg_bodies, actuated in
+                                      ((model.leg(i).bodies, model.leg(i).actuated) for i in range(len(self._legs))))
         self._home = np.array(model.home)
         self._home.setflags(write=False)
 
@@ -242,8 +262,15 @@ class Robot:
 
     @property
     def leg_kinds(self) -> tuple[str, ...]:
-        """Each leg's kind, "UPS" or "PUS"."""
+        """Each leg's kind, "UPS", "PUS" or "RUS"."""
         return tuple(self._model.leg_kinds)
+
+    @property
+    def actuator_joints(self) -> tuple[str, ...]:
+        """The joint each actuator drives, "prismatic" (a UPS piston, a PUS
+        slider: m, N) or "revolute" (a RUS crank: rad, N m); their units
+        are :data:`ACTUATOR_UNITS`'s."""
+        return self._actuator_joints
 
     @property
     def has_friction(self) -> bool:
@@ -378,7 +405,7 @@ class Robot:
             index, leg, status, reason, measure = failure
             raise self._failure(f"t = {t[index]:.6g} s (sample {index})", leg, status, reason, measure)
         return Results({"t": t, "q": q, "qd": qd, "qdd": qdd, **arrays}, coordinates=self._coordinates,
-                       legs=self._legs, limit_report=report)
+                       legs=self._legs, limit_report=report, actuator_joints=self._actuator_joints)
 
     def evaluate_one(self, q, qd, qdd, *, method="virtual_powers", check=True) -> Results:
         """One sample: ``q, qd, qdd`` of shape (k,); arrays without a sample axis.
@@ -398,7 +425,7 @@ class Robot:
         if failure is not None:
             leg, status, reason, measure = failure
             raise self._failure("t = 0 s (sample 0)", leg, status, reason, measure)
-        return Results(sample, coordinates=self._coordinates, legs=self._legs)
+        return Results(sample, coordinates=self._coordinates, legs=self._legs, actuator_joints=self._actuator_joints)
 
     def mass_matrix(self, q, *, threads=None) -> np.ndarray:
         """The mass matrix ``M(q)`` of N poses, shape (N, k, k): symmetric,
@@ -526,7 +553,7 @@ def _core_mechanism(mechanism: Mechanism):
     for leg in mechanism.legs:
         entry = _core.LegParameters()
         set_fields(entry, leg, ("name", "kind", "base", "platform", "hooke_axis", "ball_axis", "closed_length",
-                                "axis", "rod_length"))
+                                "axis", "rod_length", "crank_tip"))
         for body in ("cylinder", "piston", "rod"):
             given = getattr(leg, body)
             if given is not None:
@@ -535,6 +562,10 @@ def _core_mechanism(mechanism: Mechanism):
                 setattr(entry, body, part)
         if leg.slider is not None:
             entry.slider_mass = leg.slider.mass
+        if leg.crank is not None:
+            crank = _core.RigidBodyParameters()
+            set_fields(crank, leg.crank, ("mass", "com", "inertia"))
+            entry.crank = crank
         friction = _core.FrictionParameters()
         set_fields(friction, leg.friction, ("viscous", "coulomb", "velocity_scale"))
         entry.friction = friction

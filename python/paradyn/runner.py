@@ -177,7 +177,8 @@ def run_to_folder(robot, source: MotionSource, out, *, limits: Limits = Limits()
     finally:
         bar.close()
     summary.plotted = Results({key: np.concatenate([chunk[key] for chunk in plotted]) for key in plotted[0]},
-                              coordinates=robot.coordinates, legs=robot.legs)
+                              coordinates=robot.coordinates, legs=robot.legs,
+                              actuator_joints=robot.actuator_joints)
     summary.limit_report = monitor.report()
     return summary
 

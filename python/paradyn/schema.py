@@ -14,7 +14,7 @@ A config describes one of two forms of robot:
   paper's example (section 4);
 - **any member of the mechanism family** (:data:`FAMILY`): a passive chain of
   ``[[chain]]`` joints whose coordinates are ``q``, and ``[[leg]]`` actuated
-  legs of kind UPS or PUS ending in ball joints.
+  legs of kind UPS, PUS or RUS ending in ball joints.
 
 Both take ``gravity``, ``[trajectory]``, ``[limits]`` and ``[actuator]``, the
 hydraulic legs' supply, cylinders and valves (docs/actuators.md); a family
@@ -103,11 +103,11 @@ class Key:
         The default is the paper's value (section 4).
     required : bool
         The key must be set.
-    only_for : str or None
-        For a key of a ``[[chain]]`` or ``[[leg]]`` entry: the joint type or
-        leg kind it belongs to (``"UPS"``); None: every entry.
-    required_for : str or None
-        The joint type or leg kind for which the key is required.
+    only_for : tuple of str or None
+        For a key of a ``[[chain]]`` or ``[[leg]]`` entry: the joint types or
+        leg kinds it belongs to (``("UPS",)``); None: every entry.
+    required_for : tuple of str or None
+        The joint types or leg kinds for which the key is required.
     """
 
     path: str
@@ -123,8 +123,16 @@ class Key:
     symbol: str | None = None
     paper: bool = False
     required: bool = False
-    only_for: str | None = None
-    required_for: str | None = None
+    only_for: tuple[str, ...] | None = None
+    required_for: tuple[str, ...] | None = None
+
+    def applies_to(self, entry_type):
+        """Whether the key belongs to an entry of that joint type or leg kind."""
+        return self.only_for is None or entry_type in self.only_for
+
+    def required_by(self, entry_type):
+        """Whether an entry of that joint type or leg kind must set the key."""
+        return self.required_for is not None and entry_type in self.required_for
 
     @property
     def table(self):
@@ -342,12 +350,12 @@ set for itself; absent ones take the ``[actuator]`` table's."""
 PAPER = (*PAPER_ROBOT, *PAPER_TRAJECTORY, *LIMITS, *ACTUATOR)
 """Every key of a config of the paper's robot."""
 
-_UPS, _PUS = "UPS", "PUS"
+_UPS, _PUS, _RUS = ("UPS",), ("PUS",), ("RUS",)
 
 
-def _inline(table, meaning, kind):
-    """A leg's inline table of one leg kind; its keys are ``leg.<table>.*``."""
-    return Key(f"leg.{table}", "table", "—", meaning, shown_default="every key at its default", only_for=kind)
+def _inline(table, meaning, kinds):
+    """A leg's inline table of some leg kinds; its keys are ``leg.<table>.*``."""
+    return Key(f"leg.{table}", "table", "—", meaning, shown_default="every key at its default", only_for=kinds)
 
 
 def _tube(table, com):
@@ -375,7 +383,7 @@ FAMILY = (
         required=True),
     Key("chain.axis", "vector", "—", "the joint's axis, base frame at home (normalised; not zero)", required=True),
     Key("chain.point", "vector", "m", "a point on the axis, base frame at home: the reference point of the body "
-        "the joint moves", required_for="revolute",
+        "the joint moves", required_for=("revolute",),
         derived="for a prismatic joint, the previous joint's point (the base origin for the first)"),
     Key("chain.home", "number", "m or rad", "the coordinate at the home pose", 0.0),
     Key("chain.mass", "number", "kg", "the mass of the body the joint moves", 0.0),
@@ -385,11 +393,13 @@ FAMILY = (
     Key("leg.name", "name", "—", "the leg's name, unique: results columns (`stroke_NAME`, `force_NAME`...)",
         required=True),
     Key("leg.kind", "choice", "—", '`"UPS"`: Hooke joint, actuated prismatic joint, ball joint; `"PUS"`: actuated '
-        "slider, Hooke joint, rod of fixed length, ball joint", choices=(_UPS, _PUS), required=True),
-    Key("leg.base", "vector", "m", "the Hooke joint's centre (PUS: at zero stroke), base frame", required=True),
+        'slider, Hooke joint, rod of fixed length, ball joint; `"RUS"`: motor turning a crank, Hooke joint at its '
+        "tip, rod of fixed length, ball joint", choices=(*_UPS, *_PUS, *_RUS), required=True),
+    Key("leg.base", "vector", "m", "the Hooke joint's centre (PUS: at zero stroke; RUS: a point on the motor axis), "
+        "base frame", required=True),
     Key("leg.platform", "vector", "m", "the ball joint's centre, from `G` in platform axes", required=True),
-    Key("leg.hooke_axis", "vector", "—", "the Hooke joint's first axis: fixed in the base (UPS) or in the slider "
-        "(PUS); not along the leg", required=True),
+    Key("leg.hooke_axis", "vector", "—", "the Hooke joint's first axis at home: fixed in the base (UPS), the slider "
+        "(PUS) or the crank (RUS); not along the leg", required=True),
     Key("leg.ball_axis", "vector", "—", "platform axes; only for the ball joint's angle", (0.0, 0.0, 1.0)),
     Key("leg.closed_length", "number", "m", "the leg's length at zero stroke: stroke = length − closed_length",
         derived="the length at home", only_for=_UPS),
@@ -397,18 +407,27 @@ FAMILY = (
     *_tube("cylinder", "from `base` along the leg"),
     _inline("piston", "the piston, ending in the ball joint", _UPS),
     *_tube("piston", "from the ball joint back along the leg"),
-    Key("leg.axis", "vector", "—", "the slider's direction, fixed in the base", only_for=_PUS, required_for=_PUS),
+    Key("leg.axis", "vector", "—", "PUS: the slider's direction; RUS: the motor axis (the stroke, the crank angle, "
+        "turns about it, right hand); fixed in the base", only_for=(*_PUS, *_RUS), required_for=(*_PUS, *_RUS)),
     Key("leg.rod_length", "number", "m", "the rod's length, Hooke centre to ball joint",
-        derived="the distance from `base` to the ball joint at home (zero stroke there)", only_for=_PUS),
+        derived="the distance from `base` (RUS: `crank_tip`) to the ball joint at home (zero stroke there)",
+        only_for=(*_PUS, *_RUS)),
     _inline("slider", "the slider (it translates along `axis`)", _PUS),
     Key("leg.slider.mass", "number", "kg", "the slider's mass", 0.0),
-    _inline("rod", "the rod, of fixed length, from the Hooke centre to the ball joint", _PUS),
+    _inline("rod", "the rod, of fixed length, from the Hooke centre to the ball joint", (*_PUS, *_RUS)),
     Key("leg.rod.mass", "number", "kg", "the rod's mass", 0.0),
     Key("leg.rod.com", "number", "m", "its centre of mass, from the Hooke centre along the rod",
         derived="rod length / 2"),
     Key("leg.rod.inertia_transverse", "number", "kg m²", "about its centre of mass, across the rod",
         derived="mass rod length² / 12, slender rod"),
     Key("leg.rod.inertia_axial", "number", "kg m²", "about the rod's axis", 0.0),
+    Key("leg.crank_tip", "vector", "m", "the Hooke joint's centre at the crank's tip at zero stroke (at home unless "
+        "`rod_length` is set), base frame; not on the motor axis", only_for=_RUS, required_for=_RUS),
+    _inline("crank", "the crank, turning with the motor (rotor and gearbox inertia about the axis included)", _RUS),
+    Key("leg.crank.mass", "number", "kg", "the crank's mass", 0.0),
+    Key("leg.crank.com", "vector", "m", "its centre of mass, base frame at home", derived="`base`, on the motor axis"),
+    Key("leg.crank.inertia", "matrix", "kg m²", "its inertia tensor about the centre of mass, base axes at home",
+        _ZERO33),
     Key("leg.friction", "table", "—", "the actuator's friction, `{ viscous = Fv, coulomb = Fc }`",
         shown_default="none"),
     *_FRICTION,
@@ -467,10 +486,10 @@ def _listing():
             if default in (None, "—"):
                 default = "required" if k.required else ("" if k.default is None else repr(k.default))
             if k.required_for:
-                default = f"required for {k.required_for}" + (f"; {default}" if k.derived else "")
+                default = f"required for {' and '.join(k.required_for)}" + (f"; {default}" if k.derived else "")
             extras = [k.unit if k.unit != "—" else "", f"default {default}" if default else ""]
             if k.only_for:
-                extras.append(f"{k.only_for} only")
+                extras.append(f"{' and '.join(k.only_for)} only")
             lines.append(f"    {k.path} ({KINDS[k.kind]}{', ' + k.constraint if k.constraint else ''}"
                          f"{''.join(f'; {e}' for e in extras if e)})")
             lines += textwrap.wrap(k.meaning.replace("`", ""), 79, initial_indent=" " * 8,

@@ -210,6 +210,14 @@ def leg_actuators(config):
     return [config.actuator.for_leg(leg.actuator) for leg in config.mechanism.legs]
 
 
+def require_cylinders(robot):
+    """ConfigError naming the first leg without a hydraulic cylinder to size (a RUS leg's motor)."""
+    for leg, kind in zip(robot.legs, robot.leg_kinds):
+        if BUCKLING_LENGTH[kind] is None:
+            raise ConfigError(f"leg {leg}: a {kind} leg has no hydraulic cylinder; paradyn size sizes the "
+                              "cylinders of UPS and PUS legs")
+
+
 def demands(robot, runs, limits):
     """Each leg's :class:`Demand` over the motions' results.
 
@@ -226,6 +234,7 @@ def demands(robot, runs, limits):
     -------
     list of Demand
     """
+    require_cylinders(robot)
     force = np.concatenate([r["force"] for r in runs])
     stroke = np.concatenate([r["stroke"] for r in runs])
     from_limits = limits.stroke_min is not None and limits.stroke_max is not None
@@ -487,9 +496,11 @@ def natural_frequencies(robot, cylinders, bulk_modulus, q, *, check=True, thread
 BUCKLING_LENGTH = {
     "UPS": lambda own, low, high: own.closed_length + high,  # Hooke joint to ball joint at full extension
     "PUS": lambda own, low, high: high - low,                 # the rod out of its cylinder
+    "RUS": None,                                              # a motor turning a crank: no cylinder
 }
 """Leg kind -> the length its cylinder buckles over, from its parameters and
-stroke range; one entry per kind of the core (tests/test_layout.py)."""
+stroke range, or None for a kind without a cylinder; one entry per kind of
+the core (tests/test_layout.py)."""
 
 
 def motion_bandwidth(t, stroke_accel, energy=0.99):

@@ -27,11 +27,13 @@ from .measurements import PoseMeasurements
 STEP = 1e-6
 """The central differences' step in the geometric parameters (m, rad)."""
 
-RANK_TOLERANCE = 1e-9
+RANK_TOLERANCE = 3e-8
 """A pivot of the column-scaled QR below this fraction of the first is a
-redundant parameter. On the presets the pivots of parameters that poses
-determine, however weakly, stay above 1e-8; those of redundant ones, the
-central differences' noise, fall below 1e-10."""
+redundant parameter. On the presets (measured by pose or by target) the
+pivots of parameters that poses determine, however weakly, stay above 8e-7;
+those of redundant ones, the central differences' noise, fall below 5e-9
+(the Delta's, whose legs move with its translating plate: 4.4e-9) and
+below 3e-10 for the others."""
 
 
 @dataclass(frozen=True)

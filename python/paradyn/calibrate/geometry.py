@@ -3,8 +3,11 @@ robot they make.
 
 Each leg kind's parameters (``LEG_GEOMETRY``): UPS ``base`` (3),
 ``platform`` (3), ``closed_length``; PUS ``base`` (3), its slider ``axis``
-(two tilts), ``platform`` (3), ``rod_length``. With a measured target, its
-position on the platform (3) and the passive chain's axes (two tilts each)
+(two tilts), ``platform`` (3), ``rod_length``; RUS its motor axis (``base``
+shifted across it, two shifts, and ``axis``, two tilts), ``crank_tip`` (3:
+the crank's radius, its offset along the axis and the motor's zero),
+``platform`` (3), ``rod_length``. With a measured target, its position on the
+platform (3) and the passive chain's axes (two tilts each)
 and revolute joints' points (two shifts each, across the axis); with the
 pose measured in the chain's coordinates the chain is the frame the pose is
 given in, and its geometry is not a parameter. An axis ``a0`` tilted by
@@ -78,6 +81,26 @@ def _pus_apply(leg, own, v):
     leg.rod_length = float(v[8])
 
 
+def _rus_parameters(leg, own):
+    # The motor axis is a line: two shifts across it (a shift along it moves nothing) and two tilts.
+    return [("base.shift_1", "m", 0.0), ("base.shift_2", "m", 0.0), ("axis.tilt_1", "rad", 0.0),
+            ("axis.tilt_2", "rad", 0.0), *_point("crank_tip", own.crank_tip), *_point("platform", leg.platform),
+            ("rod_length", "m", float(own.rod_length))]
+
+
+def _rus_pin(leg, own):
+    leg.axis = np.asarray(own.motor_axis, dtype=np.float64)  # the crank's com is a point already (mechanism_with)
+    leg.crank_tip = np.asarray(own.crank_tip, dtype=np.float64)
+    leg.rod_length = float(own.rod_length)
+
+
+def _rus_apply(leg, own, v):
+    e1, e2 = across(own.motor_axis)
+    leg.base = np.asarray(leg.base) + v[0] * e1 + v[1] * e2
+    leg.axis = _tilted(np.array(own.motor_axis), v[2:4])
+    leg.crank_tip, leg.platform, leg.rod_length = v[4:7], v[7:10], float(v[10])
+
+
 @dataclass(frozen=True)
 class LegGeometry:
     """A leg kind's geometric parameters: ``parameters(leg, own)`` their
@@ -92,7 +115,8 @@ class LegGeometry:
 
 
 LEG_GEOMETRY = {"UPS": LegGeometry(_ups_parameters, _ups_pin, _ups_apply),
-                "PUS": LegGeometry(_pus_parameters, _pus_pin, _pus_apply)}
+                "PUS": LegGeometry(_pus_parameters, _pus_pin, _pus_apply),
+                "RUS": LegGeometry(_rus_parameters, _rus_pin, _rus_apply)}
 """Leg kind -> its geometric parameters; one entry per kind of the core (tests/test_layout.py)."""
 
 

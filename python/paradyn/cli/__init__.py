@@ -18,9 +18,11 @@ _DESCRIPTION = """\
 Inverse kinematics and dynamics of parallel robots whose platform is held by
 a passive chain of revolute and prismatic joints (its joint coordinates q
 are the robot's coordinates) and by as many actuated legs, each UPS (Hooke
-joint, actuated prismatic joint, ball joint) or PUS (actuated slider, Hooke
-joint, rod, ball joint): the Gough-Stewart platform, the Tricept, the
-Hexaglide, and the 3-DOF robot with prismatic actuators of D. Zhang and
+joint, actuated prismatic joint, ball joint), PUS (actuated slider, Hooke
+joint, rod, ball joint) or RUS (motor turning a crank, Hooke joint, rod,
+ball joint; its stroke a crank angle in rad, its force a torque in N m): the
+Gough-Stewart platform, the Tricept, the Hexaglide, the 6-RUS motion
+platform, the Delta robot, and the 3-DOF robot with prismatic actuators of D. Zhang and
 St. Staicu ("Dynamics analysis of the 3-DOF parallel robot with prismatic
 actuators"), one member of the family. Given a motion of q, paradyn
 computes at every instant each actuator's stroke, stroke rate and

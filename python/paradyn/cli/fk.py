@@ -8,6 +8,7 @@ import numpy as np
 from ..errors import ParadynError
 from ..assembly import ASSEMBLY_SEARCH_STARTS, assembly_modes
 from ..forward import forward_kinematics
+from ..robot import actuator_unit
 from .common import FORMATTER, finite_number, fixed, load, positive_integer
 
 _FK_DESCRIPTION = f"""\
@@ -40,7 +41,7 @@ def add_command(commands):
     fk = commands.add_parser("fk", help="poses of given strokes (every assembly mode)",
                              description=_FK_DESCRIPTION, formatter_class=FORMATTER)
     fk.add_argument("values", nargs="+", metavar="STROKE",
-                    help="each leg's stroke (m), then optionally the TOML config file (default: the paper's example)")
+                    help="each leg's stroke (m; a RUS leg's crank angle, rad), then optionally the TOML config file (default: the paper's example)")
     fk.add_argument("--from", dest="start", nargs="+", type=finite_number, metavar="Q",
                     help="only Newton's solution from this pose (each coordinate, m or rad)")
     fk.add_argument("--starts", type=positive_integer, default=ASSEMBLY_SEARCH_STARTS, metavar="N",
@@ -79,7 +80,8 @@ def run_fk(args) -> int:
     legs = robot.legs
     if len(strokes) != len(legs):
         raise ParadynError(f"STROKE: expected {len(legs)} strokes, one per leg {', '.join(legs)}; got {len(strokes)}")
-    heading = f"paradyn fk: {what}: strokes {', '.join(legs)} = {', '.join(f'{s:g}' for s in strokes)} m"
+    unit = actuator_unit(robot.actuator_joints, "stroke")
+    heading = f"paradyn fk: {what}: strokes {', '.join(legs)} = {', '.join(f'{s:g}' for s in strokes)} {unit}"
     if args.start is not None:
         start = np.array(args.start)
         if len(start) != len(robot.coordinates):
@@ -94,7 +96,7 @@ def run_fk(args) -> int:
     modes = assembly_modes(robot, strokes, starts=args.starts,
                            **{k: v for k, v in limits.items() if k != "force_max"})
     print(heading)
-    past = _past_stroke_limits(legs, strokes, limits)
+    past = _past_stroke_limits(legs, strokes, limits, unit)
     if past:
         print(f"no mode is reachable: {past}")
     proven = modes.method == "interval"
@@ -127,11 +129,11 @@ def run_fk(args) -> int:
     return 0
 
 
-def _past_stroke_limits(legs, strokes, limits):
-    """The legs whose strokes are past limits.stroke_min or stroke_max, as a phrase ("" if none)."""
+def _past_stroke_limits(legs, strokes, limits, unit):
+    """The legs whose strokes (in `unit`) are past limits.stroke_min or stroke_max, as a phrase ("" if none)."""
     low, high = limits["stroke_min"], limits["stroke_max"]
-    past = [f"stroke_{leg} = {s:g} m {'below limits.stroke_min' if s < low else 'above limits.stroke_max'} = "
-            f"{low if s < low else high:g} m" for leg, s in zip(legs, strokes)
+    past = [f"stroke_{leg} = {s:g} {unit} {'below limits.stroke_min' if s < low else 'above limits.stroke_max'} = "
+            f"{low if s < low else high:g} {unit}" for leg, s in zip(legs, strokes)
             if (low is not None and s < low) or (high is not None and s > high)]
     return ", ".join(past)
 

@@ -17,6 +17,7 @@ from ..arrays import ROUND_OFF, negligible
 from ..errors import LimitError, ParadynError, PoseError
 from ..io.results_csv import reaction_keys
 from ..runner import run_to_folder
+from ..robot import actuator_unit
 from ..viz.plots import save_plots, save_reactions_plot
 from .common import DEFAULT_OUT, EPILOG, FORMATTER, add_config_argument, fixed, load, output_folder
 
@@ -39,7 +40,7 @@ differs from the example, e.g.
     [trajectory]
     z_amplitude = 0.05           # z*, m
 or any member of the family: [[chain]] tables (the passive chain, whose
-joint coordinates, by name, are q) and as many [[leg]] tables (UPS or PUS),
+joint coordinates, by name, are q) and as many [[leg]] tables (UPS, PUS or RUS),
 e.g. examples/gough_stewart.toml; its cosine motion takes NAME_amplitude
 per coordinate, q = home + amplitude (1 - cos(2 pi t / T)). To follow
 sampled poses: kind = "csv" and file = "motion.csv" (columns t and the
@@ -140,7 +141,7 @@ def run_command(args):
     first, last = summary.t_range
     print(f"{title}: {summary.samples} samples, t = {first:g} .. {last:g} s")
     print()
-    print(summary_table(summary.peaks, robot.legs))
+    print(summary_table(summary.peaks, robot.legs, robot.actuator_joints))
     print(f"largest singularity measure {summary.peaks['singularity_measure']:.4g} "
           f"(singular above {robot.model.singularity_condition:g})")
     if args.reactions:
@@ -162,7 +163,7 @@ def _remove_stale(out, names):
         (out / name).unlink(missing_ok=True)
 
 
-def summary_table(peaks, legs):
+def summary_table(peaks, legs, actuator_joints):
     """The per-actuator summary printed by ``paradyn run``.
 
     Parameters
@@ -173,14 +174,19 @@ def summary_table(peaks, legs):
         gathers them.
     legs : sequence of str
         The legs' names, in order.
+    actuator_joints : sequence of str
+        The joint each actuator drives (:attr:`paradyn.Robot.actuator_joints`),
+        which gives their units.
 
     Returns
     -------
     str
-        One header line and one line per actuator: peak ``|force|`` (N),
-        peak ``|power|`` (W) and the stroke range ``min .. max`` (m).
+        One header line and one line per actuator: peak ``|force|`` (N; a
+        crank's torque, N m), peak ``|power|`` (W) and the stroke range
+        ``min .. max`` (m; a crank's angle, rad).
     """
-    rows = [("actuator", "peak |force| (N)", "peak |power| (W)", "stroke range (m)")]
+    rows = [("actuator", f"peak |force| ({actuator_unit(actuator_joints, 'force')})", "peak |power| (W)",
+             f"stroke range ({actuator_unit(actuator_joints, 'stroke')})")]
     for i, leg in enumerate(legs):
         rows.append((
             leg,

@@ -8,7 +8,7 @@ import numpy as np
 from .. import control
 from ..errors import LimitError, PoseError
 from ..io.simulation_csv import write_simulation_csv
-from ..robot import Robot
+from ..robot import Robot, actuator_unit
 from ..viz.simulation_plots import RUN_LABELS, error_unit, save_simulation_plots
 from .common import (DEFAULT_OUT, EPILOG, FORMATTER, add_config_argument, load, make_folder, non_negative_number,
                      output_folder, positive_integer, positive_number, written)
@@ -158,7 +158,8 @@ def _table(reference, simulations, robot):
     for statistic, which in (("max |e_{}|", 0), ("rms e_{}", 1)):
         for j, (name, (_, unit)) in enumerate(zip(robot.coordinates, units)):
             rows.append([f"{statistic.format(name)} ({unit})", *(_g(values[which][j]) for values in columns.values())])
-    rows.append(["peak |force| (N)", *(f"{values[2]:.2f}" for values in columns.values())])
+    rows.append([f"peak |force| ({actuator_unit(robot.actuator_joints, 'force')})",
+                 *(f"{values[2]:.2f}" for values in columns.values())])
     widths = [max(len(row[c]) for row in rows) for c in range(len(rows[0]))]
     return "\n".join("  ".join(cell.rjust(w) if c else cell.ljust(w) for c, (cell, w) in enumerate(zip(row, widths)))
                      .rstrip() for row in rows)

@@ -12,7 +12,8 @@ from ..errors import ConfigError, LimitError, ParadynError, PoseError
 from ..io.motion_csv import read_motion_csv
 from ..io.sizing_csv import write_frequencies_csv, write_sizing_csv
 from ..limits import LimitMonitor
-from ..sizing import design_warnings, frequency_map, motion_bandwidth, natural_frequencies, size_legs
+from ..sizing import (design_warnings, frequency_map, motion_bandwidth, natural_frequencies, require_cylinders,
+                      size_legs)
 from ..viz.sizing_plots import save_sizing_plots
 from ..viz.sizing_report import SIZES_NOTE, pump_lines, sizing_rows
 from .common import FORMATTER, add_config_argument, finite_number, load, output_folder, positive_integer
@@ -109,6 +110,10 @@ def size_command(args):
     """``paradyn size``: size, compute the frequencies, write, print."""
     setup = load(args.config)
     robot, config, what = setup.robot, setup.config, setup.what
+    try:
+        require_cylinders(robot)
+    except ConfigError as error:
+        raise ConfigError(f"{what}: {error}") from None
     if config.actuator is None:
         raise ConfigError(f"{what}: actuator: paradyn size needs an [actuator] table (supply_pressure, "
                           "dead_volume_cap, dead_volume_rod; docs/actuators.md)")

@@ -10,6 +10,7 @@ import numpy as np
 
 from ..errors import ParadynError
 from ..unit_slips import position_slip
+from ..robot import actuator_unit
 from ..io.workspace_csv import write_workspace_csv
 from ..viz.workspace_plots import over_orientations, save_workspace_plots
 from ..workspace import PRESCAN_POINTS, default_slices, grid_axes, line_at_home, slice_maps, workspace_map
@@ -235,7 +236,7 @@ def run_workspace(args) -> int:
         print(f"{kind} at " + ", ".join(f"{robot.coordinates[j]} {_shown(robot.joint_types[j], v):g} {_unit(robot.joint_types[j])}"
                                         for j, v in sorted(fixed.items())))
     print(f"grid: {_grid_text(robot, grid)}: {grid.reachable.size} poses in {elapsed:.2f} s")
-    print(summary(grid, home_line, home, robot.model.gravity))
+    print(summary(grid, home_line, home, robot.model.gravity, robot.actuator_joints))
     print(f"wrote {', '.join(str(path) for path in files)}")
     return 0
 
@@ -255,7 +256,7 @@ def _grid_text(robot, grid):
     return text + f"{names[a]} {extent(a)}, {names[b]} {extent(b)} ({len(grid.axes[a])} values each)"
 
 
-def summary(grid, home_line, home, gravity):
+def summary(grid, home_line, home, gravity, actuator_joints):
     """The lines ``paradyn workspace`` prints about a map.
 
     Parameters
@@ -268,21 +269,25 @@ def summary(grid, home_line, home, gravity):
         The home pose alone.
     gravity : float
         m/s^2, to give payloads in kg.
+    actuator_joints : sequence of str
+        The joint each actuator drives (:attr:`paradyn.Robot.actuator_joints`):
+        the limits' units.
 
     Returns
     -------
     str
     """
     lim = grid.limits
+    stroke_unit, force_unit = (actuator_unit(actuator_joints, key) for key in ("stroke", "force"))
 
     def angle(value):
         return "none" if value is None else f"<= {math.degrees(value):g} deg"
 
     low_stroke, high_stroke = lim.stroke_min, lim.stroke_max
     stroke = ("none" if low_stroke is None and high_stroke is None else
-              f"{low_stroke:g} .. {high_stroke:g} m" if None not in (low_stroke, high_stroke) else
-              f">= {low_stroke:g} m" if high_stroke is None else f"<= {high_stroke:g} m")
-    force = "none" if lim.force_max is None else f"{lim.force_max:g} N"
+              f"{low_stroke:g} .. {high_stroke:g} {stroke_unit}" if None not in (low_stroke, high_stroke) else
+              f">= {low_stroke:g} {stroke_unit}" if high_stroke is None else f"<= {high_stroke:g} {stroke_unit}")
+    force = "none" if lim.force_max is None else f"{lim.force_max:g} {force_unit}"
     lines = [
         f"limits: stroke {stroke}, Hooke angle {angle(lim.hooke_angle_max)}, ball angle "
         f"{angle(lim.ball_angle_max)}, platform tilt {angle(lim.platform_tilt_max)}, force_max {force}",
@@ -315,7 +320,7 @@ def summary(grid, home_line, home, gravity):
     if lim.force_max is None:
         lines.append("payload capacity at G: not bounded (set limits.force_max)")
     else:
-        lines.append(f"payload capacity at G (force_max {lim.force_max:g} N): {at_home:.4g} {unit} at home; "
+        lines.append(f"payload capacity at G (force_max {lim.force_max:g} {force_unit}): {at_home:.4g} {unit} at home; "
                      f"over the reachable poses min {payload.min():.4g}, median {np.median(payload):.4g}, "
                      f"max {payload.max():.4g} {unit}")
     if grid.touches_edge:

@@ -13,7 +13,9 @@ at its ball joints:
   Hooke joint's first axis ``u``), ``LEG_cylinder`` (hinge about its second
   axis ``w0``), ``LEG_piston`` (slide along the leg's home axis ``n0``). PUS:
   ``LEG_slider`` (slide along the slider's axis), ``LEG_cross`` (hinge about
-  ``u``), ``LEG_rod`` (hinge about ``w0``). Every joint's zero is its home
+  ``u``), ``LEG_rod`` (hinge about ``w0``). RUS: ``LEG_crank`` (hinge about
+  the motor axis), ``LEG_cross`` (hinge about ``u``, fixed in the crank),
+  ``LEG_rod`` (hinge about ``w0``). Every joint's zero is its home
   value: the Hooke angles ``phi10``, ``phi21`` themselves, the stroke less
   its home value.
 - Each ball joint: an ``equality/connect`` named ``LEG_ball`` that pulls the
@@ -22,8 +24,9 @@ at its ball joints:
   independently, so that the loops close at home only if the geometry is
   right.
 - Each actuator: a ``motor`` named after its leg, gear 1, on the leg's
-  prismatic joint (the piston's slide, the slider), with an unlimited control
-  range: its control is paradyn's actuator force ``f`` (N). A leg's friction
+  actuated joint (the piston's slide, the slider, the crank's hinge), with an
+  unlimited control range: its control is paradyn's actuator force ``f`` (N;
+  a crank's torque, N m). A leg's friction
   is its joint's: ``damping`` its viscous coefficient, ``frictionloss`` its
   Coulomb force (MuJoCo's dry friction, a constraint: the force opposing
   the motion, up to ``Fc`` when the joint is at rest, where paradyn's
@@ -170,7 +173,21 @@ def _pus_bodies(leg, own, stroke):
     ]
 
 
-LEG_BODIES = {"UPS": _ups_bodies, "PUS": _pus_bodies}
+def _rus_bodies(leg, own, stroke):
+    name, base, n0, u, w0 = leg.name, leg.base, leg.home_axis, leg.hooke_axis, leg.hooke_second_axis
+    tip = np.asarray(own.crank_tip)  # the Hooke centre at home, the crank's zero
+    ball = tip + own.rod_length * n0
+    crank = own.crank
+    return [
+        _Body(f"{name}_crank", None, base, "hinge", own.motor_axis, crank.mass, base + crank.com, crank.inertia,
+              shape=[(base, tip)]),
+        _Body(f"{name}_cross", f"{name}_crank", tip, "hinge", u, 0.0, tip, None),
+        _axial_body(f"{name}_rod", f"{name}_cross", tip, "hinge", w0, own.rod, own.rod_length, n0,
+                    shape=[(tip, ball)], sites=[(f"{name}_tip", ball)]),
+    ]
+
+
+LEG_BODIES = {"UPS": _ups_bodies, "PUS": _pus_bodies, "RUS": _rus_bodies}
 """Leg kind -> its bodies in MuJoCo's tree; one entry per kind of the core (tests/test_layout.py)."""
 
 
@@ -229,7 +246,7 @@ def mjcf(robot, *, title="paradyn") -> str:
     root.append(ET.Comment(
         " Written by paradyn. qpos = q - home for the chain's joints (named by the coordinates); every "
         "joint's zero is the home pose. Each actuator's control is its leg's force (N): UPS along the leg on the "
-        "piston, PUS along the slider. "))
+        "piston, PUS along the slider; RUS its torque (N m) about the motor axis on the crank. "))
     ET.SubElement(root, "compiler", angle="radian", inertiafromgeom="false")
     option = ET.SubElement(root, "option", timestep=_number(TIMESTEP), integrator="RK4",
                            gravity=_numbers((0.0, 0.0, -robot.model.gravity)))

@@ -53,15 +53,15 @@ from .. import schema
 from ..actuator import SIZE_IT, Actuator, LegActuator
 from ..errors import ConfigError
 from ..limits import Limits
-from ..mechanism import ChainJoint, Friction, Leg, Mechanism, Platform, Rod, Slider, Tube
+from ..mechanism import ChainJoint, Crank, Friction, Leg, Mechanism, Platform, Rod, Slider, Tube
 from ..robot import Robot
 from .toml_values import InvalidValue, checked_number, checked_table, describe, unknown_key
 
 _LIMIT_KEYS = schema.keys_in(schema.LIMITS, "limits")
 _TOP_LEVEL = ("gravity", *schema.tables_of(schema.PAPER), "chain", "leg")
 _FAMILY_TOP_LEVEL = ("gravity", *(table for table in schema.tables_of(schema.FAMILY) if "." not in table))
-_INLINE_TABLES = {"cylinder": Tube, "piston": Tube, "slider": Slider, "rod": Rod, "friction": Friction,
-                  "actuator": LegActuator}
+_INLINE_TABLES = {"cylinder": Tube, "piston": Tube, "slider": Slider, "rod": Rod, "crank": Crank,
+                  "friction": Friction, "actuator": LegActuator}
 _ENTRY_NOUNS = {"chain": "joint", "leg": "leg"}  # what an entry of each array is
 
 
@@ -380,10 +380,10 @@ def _entry_values(path, entry, array):
     for name, value in entry.items():
         if name not in keys:
             raise InvalidValue(unknown_key(path, name, value, keys))
-        if keys[name].only_for not in (None, chosen):
-            raise InvalidValue(f"{path}.{name}: a key of a {keys[name].only_for} {_ENTRY_NOUNS[array]}, "
-                           f"not of this {chosen} one")
-    applying = {name: key for name, key in keys.items() if key.only_for in (None, chosen)}
+        if not keys[name].applies_to(chosen):
+            raise InvalidValue(f"{path}.{name}: a key of a {' or '.join(keys[name].only_for)} "
+                               f"{_ENTRY_NOUNS[array]}, not of this {chosen} one")
+    applying = {name: key for name, key in keys.items() if key.applies_to(chosen)}
     values = dict.fromkeys(keys)  # the other kind's keys stay None
     values.update(_table_values(path, entry, applying, chosen))
     for name, key in applying.items():
@@ -408,7 +408,7 @@ def _table_values(path, table, keys, chosen=None):
         if name not in table:
             if key.required:
                 raise InvalidValue(f"{path}.{name}: required")
-            if key.required_for is not None and key.required_for == chosen:
+            if key.required_by(chosen):
                 raise InvalidValue(f"{path}.{name}: required for a {chosen} {_ENTRY_NOUNS[key.table]}")
             values[name] = key.default
         elif key.kind in ("name", "choice"):

@@ -55,7 +55,18 @@ def _pus_keys(leg):
     return entry | {"slider": {"mass": float(leg.slider_mass)}, "rod": rod}
 
 
-LEG_KEYS = {"UPS": _ups_keys, "PUS": _pus_keys}
+def _rus_keys(leg):
+    rod = _axial(leg.rod)
+    rod.pop("length", None)
+    entry = {"axis": _vector(leg.axis), "crank_tip": _vector(leg.crank_tip)}
+    if leg.crank is not None:
+        crank = {"mass": float(leg.crank.mass), "inertia": _matrix(leg.crank.inertia)}
+        _set(crank, "com", leg.crank.com, _vector)
+        entry["crank"] = crank
+    return entry | {"rod": rod}
+
+
+LEG_KEYS = {"UPS": _ups_keys, "PUS": _pus_keys, "RUS": _rus_keys}
 """Leg kind -> its own keys of a ``[[leg]]`` entry; one entry per kind of the core (tests/test_layout.py)."""
 
 

@@ -41,6 +41,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..robot import actuator_unit
 from ..io.atomic import atomic_path, atomic_write
 from .figures import new_figure, png_bytes
 from .plots import leg_colour, plot_force
@@ -79,10 +80,12 @@ class LegScene:
     Attributes
     ----------
     name, kind : str
-        The leg's name and kind (``"UPS"`` or ``"PUS"``).
+        The leg's name and kind (``"UPS"``, ``"PUS"`` or ``"RUS"``).
     segments : tuple of (str, ndarray (2, 3))
         UPS: ``("cylinder", [X1, X1 + cylinder length n])`` and
-        ``("piston", [X3, X4])``; PUS: ``("rod", [X1, X4])``.
+        ``("piston", [X3, X4])``; PUS: ``("rod", [X1, X4])``; RUS:
+        ``("crank", [X0, X1])`` and ``("rod", [X1, X4])``, X0 on the motor
+        axis, X1 the crank tip.
     rail : ndarray, shape (2, 3), or None
         PUS: the rail's ends, along the slider axis over the run's strokes.
     slider : ndarray, shape (3,), or None
@@ -135,7 +138,7 @@ def chain_is_drawn(robot):
 
 
 def joint_label(leg, joint):
-    """The label of joint `joint` (1, 3 or 4) of leg `leg`: ``A1``; ``R1-4`` after a digit."""
+    """The label of joint `joint` (0: a RUS motor, 1, 3 or 4) of leg `leg`: ``A1``; ``R1-4`` after a digit."""
     return f"{leg}-{joint}" if leg[-1].isdigit() else f"{leg}{joint}"
 
 
@@ -204,6 +207,19 @@ def _pus_scene(robot, results, index, i):
     return LegScene(name, "PUS", (("rod", np.array([hooke, ball])),), _rail(robot, results, i), hooke), {}
 
 
+def _rus_scene(robot, results, index, i):
+    """A RUS leg: its crank from the motor axis (X0) to the crank tip, its rod to the ball joint; and X0."""
+    name, hooke, ball = robot.legs[i], results["base_joint"][index, i], results["ball_joint"][index, i]
+    motor = results["piston_joint"][index, i]  # the actuated body's reference point: on the motor axis
+    segments = (("crank", np.array([motor, hooke])), ("rod", np.array([hooke, ball])))
+    return LegScene(name, "RUS", segments, None, None), {joint_label(name, 0): motor}
+
+
+def _motor(robot, results, i):
+    """Leg `i`'s motor axis point over the run (N, 3)."""
+    return results["piston_joint"][:, i]
+
+
 def _foot_of_origin(point, axis):
     """The foot of the base origin on the line through `point` along the unit `axis` (both (..., 3))."""
     return point - np.sum(point * axis, axis=-1, keepdims=True) * axis
@@ -235,6 +251,7 @@ class _LegDrawing:
 LEG_DRAWINGS = {
     "UPS": _LegDrawing(_ups_scene, _cylinder_top, "> 0 pushes"),
     "PUS": _LegDrawing(_pus_scene, _rail, "> 0 along the slider axis"),
+    "RUS": _LegDrawing(_rus_scene, _motor, "> 0 turns the crank about its axis"),
 }
 """Leg kind -> how it is drawn; one entry per kind of the core (tests/test_layout.py)."""
 
@@ -323,7 +340,7 @@ def draw_robot(robot, results, index, ax, *, norm=None, labels=True, zoom=1.25, 
         segment(*drawn.guide, color=_BASE_COLOUR, linewidth=2.0, linestyle=":")
     if drawn.chain is not None:
         ax.plot(*drawn.chain.T, color=_LINK_COLOUR, linewidth=4.0, solid_capstyle="butt")
-    widths = {"cylinder": _CYLINDER_WIDTH, "piston": _PISTON_WIDTH, "rod": _ROD_WIDTH}
+    widths = {"cylinder": _CYLINDER_WIDTH, "piston": _PISTON_WIDTH, "rod": _ROD_WIDTH, "crank": _CYLINDER_WIDTH}
     for i, leg in enumerate(drawn.legs):
         rgba = colour(norm(results["force"][index, i])) if colour_by == "force" else leg_colour(i)
         # A dark outline under the leg keeps a leg of near-zero force (white) visible.
@@ -503,7 +520,7 @@ def _force_colorbar(figure, ax, norm, robot):
     sign = (LEG_DRAWINGS[kinds[0]].force_sign if len(kinds) == 1
             else ", ".join(f"{kind} {LEG_DRAWINGS[kind].force_sign}" for kind in kinds))
     symbol = " $f_{32}$" if robot.is_paper else ""
-    bar.set_label(f"actuator force{symbol} (N), {sign}")
+    bar.set_label(f"actuator force{symbol} ({actuator_unit(robot.actuator_joints, 'force')}), {sign}")
 
 
 def _label_joints(ax, robot, drawn):

@@ -10,6 +10,7 @@ only when a plot is made::
     plots.save_plots(results, "out")              # out/power.png, force.png, stroke.png
 """
 
+from ..robot import actuator_unit
 from .figures import new_figure, png_bytes, write_pngs
 
 LEG_COLOURS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9")
@@ -27,15 +28,16 @@ def leg_colour(index):
 
 _MARKED_SAMPLES = 60  # up to this many samples, a marker shows each one
 
-# Results key -> (what is plotted, its symbol, unit).
+# Results key -> (what is plotted, its symbol).
 _QUANTITIES = {
-    "power": ("Power", "$p_{32}$", "$p$", "W"),
-    "force": ("Force", "$f_{32}$", "$f$", "N"),
-    "stroke": ("Stroke", r"$\lambda_{32}$", r"$\lambda$", "m"),
-    "stroke_rate": ("Stroke rate", "$v_{32}$", r"$\dot\lambda$", "m/s"),
-    "stroke_accel": ("Stroke acceleration", r"$\gamma_{32}$", r"$\ddot\lambda$", "m/s$^2$"),
+    "power": ("Power", "$p_{32}$", "$p$"),
+    "force": ("Force", "$f_{32}$", "$f$"),
+    "stroke": ("Stroke", r"$\lambda_{32}$", r"$\lambda$"),
+    "stroke_rate": ("Stroke rate", "$v_{32}$", r"$\dot\lambda$"),
+    "stroke_accel": ("Stroke acceleration", r"$\gamma_{32}$", r"$\ddot\lambda$"),
 }
-"""Output -> its name, the paper's symbol (its robot only), a member's, its unit."""
+"""Output -> its name, the paper's symbol (its robot only), a member's; its unit
+is the actuators' (:data:`paradyn.robot.ACTUATOR_UNITS`), a power's W."""
 
 
 def plot_power(results, ax=None, *, legs=None):
@@ -210,8 +212,9 @@ def _plot_legs(results, key, ax, legs):
         import matplotlib.pyplot as plt
 
         ax = plt.figure(layout="constrained").subplots()
-    quantity, paper_symbol, symbol, unit = _QUANTITIES[key]
+    quantity, paper_symbol, symbol = _QUANTITIES[key]
     symbol = paper_symbol if "lambda_D" in results else symbol  # the paper's notation for the paper's robot
+    unit = "W" if key == "power" else actuator_unit(results.actuator_joints, key).replace("²", "$^2$")
     names = results.legs
     legs = list(names) if legs is None else [legs] if isinstance(legs, str) else list(legs)
     t = results["t"]

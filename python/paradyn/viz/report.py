@@ -30,7 +30,7 @@ from .. import __version__
 from ..io.atomic import atomic_write
 from ..io.results_csv import reaction_keys, result_sources, write_results_csv
 from ..limits import BOUNDS, LimitMonitor
-from ..robot import REACTIONS
+from ..robot import REACTIONS, actuator_unit
 from ..schema import FAMILY, PAPER_ROBOT, keys_in
 from ..workspace import slice_axis, workspace_map
 from . import drawing, plots, report_animation, sizing_report
@@ -285,12 +285,16 @@ LEG_RESOLVED = {
     "UPS": lambda own: {"closed_length": own.closed_length, "cylinder.length": own.cylinder_length,
                         "piston.length": own.piston_length},
     "PUS": lambda own: {},
+    "RUS": lambda own: {},
 }
 """Leg kind -> its keys' values as the model resolved them (defaults included)."""
 
 LEG_DERIVED = {
     "UPS": lambda own: [],
     "PUS": lambda own: [("rod", "the rod's length, |ball joint − Hooke centre| at home", own.rod_length, "m")],
+    "RUS": lambda own: [("rod", "the rod's length, |ball joint − crank tip| at home", own.rod_length, "m"),
+                        ("r", "the crank's radius, the crank tip's distance from the motor axis", own.crank_radius,
+                         "m")],
 }
 """Leg kind -> (symbol, meaning, value, unit) the model derives for it and no key sets.
 Both tables have one entry per kind of the core (tests/test_layout.py)."""
@@ -313,7 +317,7 @@ def _member_parameters(robot, mechanism):
         resolved = LEG_RESOLVED[leg.kind](model.leg(i).parameters)
         rows = []
         for key in keys_in(FAMILY, "leg").values():
-            if key.only_for not in (None, leg.kind):
+            if not key.applies_to(leg.kind):
                 continue
             if key.kind != "table":
                 rows.append((key.name, key, getattr(leg, key.name), resolved.get(key.name), key.unit))
@@ -619,8 +623,9 @@ def _answer(robot, limits, broken, results, force_png):
     return (verdict
             + f"<p>Largest singularity measure {measure[k]:.4g} at t = {results['t'][k]:.3f} s (singular above "
             f"{robot.model.singularity_condition:g}; 1 is isotropic).</p>"
-            "<table><tr><th>actuator</th><th>peak |force| (N)</th><th>peak |power| (W)</th>"
-            f"<th>stroke range (m)</th></tr>{rows}</table>" + _img(force_png, "actuator forces"))
+            f"<table><tr><th>actuator</th><th>peak |force| ({actuator_unit(robot.actuator_joints, 'force')})</th>"
+            f"<th>peak |power| (W)</th><th>stroke range ({actuator_unit(robot.actuator_joints, 'stroke')})</th></tr>"
+            f"{rows}</table>" + _img(force_png, "actuator forces"))
 
 
 def _peaks_table(results):

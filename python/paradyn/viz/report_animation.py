@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..robot import ACTUATOR_UNITS
 from .drawing import FORCE_COLORMAP, animation_frames, force_norm, scene
 
 FRAMES = 60
@@ -49,7 +50,8 @@ def _traces(robot, results, index, colours, norm):
         colour = _rgb(colours(norm(results["force"][index, i])))
         force = results["force"][index, i]
         for body, points in leg.segments:
-            traces.append(line(points, colour, 9 if body != "piston" else 6, f"leg {leg.name} {body}: {force:.1f} N"))
+            traces.append(line(points, colour, 9 if body != "piston" else 6,
+                               f"leg {leg.name} {body}: {force:.1f} {ACTUATOR_UNITS[robot.actuator_joints[i]]['force']}"))
         if leg.rail is not None:
             traces.append(line(leg.rail, "rgb(160, 160, 160)", 3, f"leg {leg.name} rail"))
     if drawn.chain is not None:

@@ -30,6 +30,7 @@ import numpy as np
 
 from ..errors import ParadynError
 from ..limits import Limits, broken_limits
+from ..robot import actuator_unit
 from .drawing import FORCE_COLORMAP, force_norm, scene
 
 FRAME_RATE = 30.0
@@ -246,7 +247,9 @@ class RobotView:
 
     def _describe(self, one, what):
         """The panel's text: the strokes, forces and powers, the singularity measure, the limits broken."""
-        rows = ["| leg | stroke (m) | force (N) | power (W) |", "| --- | ---: | ---: | ---: |"]
+        joints = self.robot.actuator_joints
+        rows = [f"| leg | stroke ({actuator_unit(joints, 'stroke')}) | force ({actuator_unit(joints, 'force')}) | "
+                "power (W) |", "| --- | ---: | ---: | ---: |"]
         for i, leg in enumerate(self.robot.legs):
             rows.append(f"| {leg} | " + " | ".join(_number(one[key][0, i]) for key in ("stroke", "force", "power"))
                         + " |")
