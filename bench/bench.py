@@ -29,6 +29,9 @@ What is timed (see docs/performance.md):
   GIL). The tree is tests/pinocchio_family.py's and its state paradyn's
   inverse kinematics, untimed. ``pinocchio_stewart_one_core_ns``: the same
   in this process on one core.
+* ``cpp_rus_stewart_ns``, ``cpp_delta_ns`` (and the same keys of the other
+  builds): bench_core's pipeline per sample for examples/rus_stewart.toml
+  and examples/delta.toml (RUS legs), each checked to be its preset.
 * ``cpp_forward_dynamics_ns``, ``cpp_stewart_forward_dynamics_ns``,
   ``rk4_step_ns``, ``stewart_rk4_step_ns``: bench_core's forward dynamics
   and RK4 step of 1 ms (-march=native build), paper and Gough–Stewart.
@@ -68,8 +71,11 @@ import paradyn
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 STEWART = ROOT / "examples" / "gough_stewart.toml"
-# bench_core's Gough–Stewart platform must give the preset's forces to this
-# (relative to the largest): it is the same robot, up to round-off.
+# bench_core's members other than the paper's, by their key prefix, and the preset each must be.
+CPP_MEMBERS = {"stewart": STEWART, "rus_stewart": ROOT / "examples" / "rus_stewart.toml",
+               "delta": ROOT / "examples" / "delta.toml"}
+# bench_core's members must give their preset's forces to this (relative to
+# the largest): they are the same robots, up to round-off.
 SAME_ROBOT_RELATIVE = 1e-12
 
 
@@ -171,18 +177,20 @@ def pinocchio_ns(robot, n):
     return 1e9 * float(np.median(times[n // 10:]))
 
 
-def check_same_stewart(cpp, robot, label):
-    """Exit unless bench_core's Gough–Stewart platform is the preset: its forces
-    at its check sample must be paradyn's for examples/gough_stewart.toml."""
-    check = cpp.get("stewart_check")
+def check_same_member(cpp, prefix, label):
+    """Exit unless bench_core's member `prefix` is its preset (CPP_MEMBERS): its
+    forces at its check sample must be paradyn's for the preset."""
+    path = CPP_MEMBERS[prefix]
+    robot = paradyn.Robot.from_config(path)
+    check = cpp.get(f"{prefix}_check")
     if check is None:
-        raise SystemExit(f"bench: {label} has no stewart_check: rebuild bench_core")
+        raise SystemExit(f"bench: {label} has no {prefix}_check: rebuild bench_core")
     q, qd, qdd = (np.array([check[key]], dtype=float) for key in ("q", "qd", "qdd"))
     theirs = np.array(check["force"], dtype=float)
     ours = robot.evaluate(q, qd, qdd, outputs=("force",)).force[0]
     error = np.abs(theirs - ours).max() / np.abs(ours).max() if theirs.shape == ours.shape else np.inf
     if not error <= SAME_ROBOT_RELATIVE:
-        raise SystemExit(f"bench: the Gough-Stewart platform of bench_core ({label}) is not {STEWART.name}: "
+        raise SystemExit(f"bench: the {prefix} member of bench_core ({label}) is not {path.name}: "
                          f"its forces at q = {check['q']} differ from paradyn's for the preset by {error:.2e} "
                          f"of the largest, more than {SAME_ROBOT_RELATIVE:g}")
 
@@ -478,12 +486,15 @@ def main():
     for name, path in cpp_builds:
         if path:
             cpp = json.loads(path.read_text())
-            check_same_stewart(cpp, stewart, path.parent.name)
+            for prefix in CPP_MEMBERS:
+                check_same_member(cpp, prefix, path.parent.name)
             stages = {k[:-3]: v for k, v in cpp.items() if k.endswith("_ns")}
             result[f"{name}_pipeline_ns"] = cpp["pipeline_ns"]
             result[f"{name}_stages_ns"] = {k: v for k, v in stages.items() if not k.startswith("stewart_")}
             result[f"{name}_stewart_ns"] = cpp["stewart_pipeline_ns"]
             result[f"{name}_stewart_stages_ns"] = {k[8:]: v for k, v in stages.items() if k.startswith("stewart_")}
+            result[f"{name}_rus_stewart_ns"] = cpp["rus_stewart_pipeline_ns"]
+            result[f"{name}_delta_ns"] = cpp["delta_pipeline_ns"]
     if args.cpp:  # the equations of motion in the -march=native build
         result.update(cpp_forward_dynamics_ns=result["cpp_stages_ns"]["forward_dynamics"],
                       cpp_stewart_forward_dynamics_ns=result["cpp_stewart_stages_ns"]["forward_dynamics"],
@@ -546,6 +557,10 @@ def main():
                 ("C++ Gough-Stewart pipeline, default flags", result.get("cpp_portable_stewart_ns"), "ns/sample", ""),
                 ("C++ Gough-Stewart pipeline, x86-64-v3", result.get("cpp_x86_64_v3_stewart_ns"), "ns/sample", ""),
                 ("C++ Gough-Stewart pipeline, x86-64-v4", result.get("cpp_x86_64_v4_stewart_ns"), "ns/sample", ""),
+                ("C++ 6-RUS pipeline, -march=native", result.get("cpp_rus_stewart_ns"), "ns/sample", "<= 1200"),
+                ("C++ 6-RUS pipeline, x86-64-v4", result.get("cpp_x86_64_v4_rus_stewart_ns"), "ns/sample", ""),
+                ("C++ Delta pipeline, -march=native", result.get("cpp_delta_ns"), "ns/sample", "<= 600"),
+                ("C++ Delta pipeline, x86-64-v4", result.get("cpp_x86_64_v4_delta_ns"), "ns/sample", ""),
             ]
         for stage, ns in result.get(stages, {}).items():
             if stage not in ("pipeline", "pipeline_p99"):

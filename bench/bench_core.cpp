@@ -3,9 +3,10 @@
 // the workspace, and the equations of motion (forward dynamics, one RK4 step
 // of 1 ms) under each sample's own actuator forces, for the paper's robot and
 // for the Gough-Stewart platform of examples/gough_stewart.toml (keys
-// stewart_*), and the Gough-Stewart forces of
-// one fixed sample (stewart_check, which bench.py compares with paradyn's for
-// the preset). Prints one JSON object.
+// stewart_*), the 6-RUS platform of examples/rus_stewart.toml (rus_stewart_*)
+// and the Delta of examples/delta.toml (delta_*), and each of those members'
+// forces at one fixed sample (PREFIX_check, which bench.py compares with
+// paradyn's for the preset). Prints one JSON object.
 //
 //   bench_core [--samples N] [--passes P]
 //   bench_core --count paper|stewart [--samples N]   evaluate only, untimed
@@ -68,10 +69,28 @@ Samples random_samples(const Model& model, size_t n, unsigned seed, double reach
   return s;
 }
 
+ChainJointParameters chain_joint(const char* name, JointType type, const Vec3& axis, const Vec3& point, double home) {
+  ChainJointParameters j;
+  j.name = name;
+  j.joint = type;
+  j.axis = axis;
+  j.point = point;
+  j.home = home;
+  return j;
+}
+
+// x, y, z along the base axes (home: G), then yaw, pitch, roll about z, y, x through G.
+std::vector<ChainJointParameters> free_chain(const Vec3& G) {
+  const auto P = JointType::prismatic, R = JointType::revolute;
+  return {chain_joint("x", P, Vec3::UnitX(), Vec3::Zero(), G(0)), chain_joint("y", P, Vec3::UnitY(), Vec3::Zero(), G(1)),
+          chain_joint("z", P, Vec3::UnitZ(), Vec3::Zero(), G(2)), chain_joint("yaw", R, Vec3::UnitZ(), G, 0.0),
+          chain_joint("pitch", R, Vec3::UnitY(), G, 0.0), chain_joint("roll", R, Vec3::UnitX(), G, 0.0)};
+}
+
 // The Gough-Stewart platform of examples/gough_stewart.toml, with its
 // numbers as written there (rounded to 0.1 mm; the model normalises the
 // directions as the config's loader does). bench.py checks that it is the
-// same robot: the forces of stewart_check_sample() below must be paradyn's
+// same robot: the forces of check_sample() below must be paradyn's
 // for that preset to 1e-12.
 Mechanism gough_stewart() {
   Mechanism m;
@@ -80,20 +99,7 @@ Mechanism gough_stewart() {
   m.platform.mass = 100.0;
   m.platform.com = Vec3::Zero();
   m.platform.inertia = Vec3(12.3, 12.3, 24.5).asDiagonal();
-  const auto joint = [](const char* name, JointType type, const Vec3& axis, const Vec3& point, double home) {
-    ChainJointParameters j;
-    j.name = name;
-    j.joint = type;
-    j.axis = axis;
-    j.point = point;
-    j.home = home;
-    return j;
-  };
-  const auto P = JointType::prismatic, R = JointType::revolute;
-  const Vec3 G = m.platform.origin;
-  m.chain = {joint("x", P, Vec3::UnitX(), Vec3::Zero(), 0.0), joint("y", P, Vec3::UnitY(), Vec3::Zero(), 0.0),
-             joint("z", P, Vec3::UnitZ(), Vec3::Zero(), 1.0), joint("yaw", R, Vec3::UnitZ(), G, 0.0),
-             joint("pitch", R, Vec3::UnitY(), G, 0.0), joint("roll", R, Vec3::UnitX(), G, 0.0)};
+  m.chain = free_chain(m.platform.origin);
   struct Numbers {
     const char* name;
     Vec3 base, platform, hooke_axis, ball_axis;
@@ -122,13 +128,83 @@ Mechanism gough_stewart() {
   return m;
 }
 
-// The sample whose forces bench.py compares with paradyn's for the preset:
+// One RUS leg of a preset, its numbers as its config writes them; the
+// Hooke joint's first axis is the motor's, the crank's inertia about its com.
+struct RusNumbers {
+  const char* name;
+  Vec3 base, axis, crank_tip, platform, crank_com;
+  double inertia[6];  // xx, xy, xz, yy, yz, zz
+};
+
+LegParameters rus_leg(const RusNumbers& numbers, double crank_mass, double rod_mass, const Vec3& ball_axis) {
+  LegParameters leg;
+  leg.name = numbers.name;
+  leg.kind = LegKind::rus;
+  leg.base = numbers.base;
+  leg.axis = numbers.axis;
+  leg.crank_tip = numbers.crank_tip;
+  leg.platform = numbers.platform;
+  leg.hooke_axis = numbers.axis;
+  leg.ball_axis = ball_axis;
+  const double* i = numbers.inertia;
+  RigidBodyParameters crank;
+  crank.mass = crank_mass;
+  crank.com = numbers.crank_com;
+  crank.inertia << i[0], i[1], i[2], i[1], i[3], i[4], i[2], i[4], i[5];
+  leg.crank = crank;
+  leg.rod.mass = rod_mass;
+  return leg;
+}
+
+// The 6-RUS motion platform of examples/rus_stewart.toml (key prefix
+// rus_stewart_); bench.py checks it is that preset, as the Gough-Stewart.
+Mechanism rus_stewart() {
+  Mechanism m;
+  m.gravity = 9.81;
+  m.platform.origin = Vec3(0.0, 0.0, 0.6);
+  m.platform.mass = 60.0;
+  m.platform.com = Vec3(0.0, 0.0, 0.1);
+  m.platform.inertia = Vec3(1.84, 1.84, 3.68).asDiagonal();
+  m.chain = free_chain(m.platform.origin);
+  const RusNumbers legs[] = {
+      {"M1", {0.579555, 0.155291, 0.0}, {-0.258819, 0.965926, 0.0}, {0.289778, 0.0776457, 0.0}, {0.176777, 0.176777, 0.0}, {0.434667, 0.116469, 0.0}, {0.173122, -0.043375, 0.0, 0.323378, 0.0, 0.175}},
+      {"M2", {0.579555, -0.155291, 0.0}, {0.258819, 0.965926, 0.0}, {0.289778, -0.0776457, 0.0}, {0.176777, -0.176777, 0.0}, {0.434667, -0.116469, 0.0}, {0.173122, 0.043375, 0.0, 0.323378, 0.0, 0.175}},
+      {"M3", {-0.424264, 0.424264, 0.0}, {-0.707107, -0.707107, 0.0}, {-0.212132, 0.212132, 0.0}, {-0.241481, 0.0647048, 0.0}, {-0.318198, 0.318198, 0.0}, {0.24825, 0.08675, 0.0, 0.24825, 0.0, 0.175}},
+      {"M4", {-0.155291, 0.579555, 0.0}, {-0.965926, -0.258819, 0.0}, {-0.0776457, 0.289778, 0.0}, {0.0647048, 0.241481, 0.0}, {-0.116469, 0.434667, 0.0}, {0.323378, 0.043375, 0.0, 0.173122, 0.0, 0.175}},
+      {"M5", {-0.155291, -0.579555, 0.0}, {0.965926, -0.258819, 0.0}, {-0.0776457, -0.289778, 0.0}, {0.0647048, -0.241481, 0.0}, {-0.116469, -0.434667, 0.0}, {0.323378, -0.043375, 0.0, 0.173122, 0.0, 0.175}},
+      {"M6", {-0.424264, -0.424264, 0.0}, {0.707107, -0.707107, 0.0}, {-0.212132, -0.212132, 0.0}, {-0.241481, -0.0647048, 0.0}, {-0.318198, -0.318198, 0.0}, {0.24825, -0.08675, 0.0, 0.24825, 0.0, 0.175}},
+  };
+  for (const RusNumbers& numbers : legs) m.legs.push_back(rus_leg(numbers, 2.0, 1.5, Vec3::UnitZ()));
+  return m;
+}
+
+// The Delta robot of examples/delta.toml (key prefix delta_).
+Mechanism delta() {
+  Mechanism m;
+  m.gravity = 9.81;
+  m.platform.origin = Vec3(0.0, 0.0, -0.6);
+  m.platform.mass = 0.5;
+  m.platform.com = Vec3(0.0, 0.0, -0.02);
+  m.platform.inertia = Vec3(0.00045, 0.00045, 0.0009).asDiagonal();
+  m.chain = free_chain(m.platform.origin);
+  m.chain.resize(3);  // x, y, z: the plate translates
+  const RusNumbers legs[] = {
+      {"A", {0.2, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.425112, 0.0, -0.108741}, {0.05, 0.0, 0.0}, {0.312556, 0.0, -0.0543707}, {0.00306307, 0.0, 0.000734369, 0.00708333, 0.0, 0.00422859}},
+      {"B", {-0.1, 0.173205, 0.0}, {-0.866025, -0.5, 0.0}, {-0.212556, 0.368158, -0.108741}, {-0.025, 0.0433013, 0.0}, {-0.156278, 0.270681, -0.0543707}, {0.00607827, 0.00174082, -0.000367184, 0.00406814, 0.000635982, 0.00422859}},
+      {"C", {-0.1, -0.173205, 0.0}, {0.866025, -0.5, 0.0}, {-0.212556, -0.368158, -0.108741}, {-0.025, -0.0433013, 0.0}, {-0.156278, -0.270681, -0.0543707}, {0.00607827, -0.00174082, -0.000367184, 0.00406814, -0.000635982, 0.00422859}},
+  };
+  for (const RusNumbers& numbers : legs) m.legs.push_back(rus_leg(numbers, 0.4, 0.15, -Vec3::UnitZ()));
+  return m;
+}
+
+// The sample whose forces bench.py compares with paradyn's for a preset:
 // every coordinate off home, every rate and acceleration non-zero.
-Samples stewart_check_sample(const Model& model) {
+Samples check_sample(const Model& model) {
+  const int k = model.coordinates();
   Samples s;
-  s.q.push_back(model.home() + (VecX(6) << 0.03, -0.02, 0.04, 0.05, -0.04, 0.06).finished());
-  s.qd.push_back((VecX(6) << 0.3, -0.2, 0.1, 0.4, -0.5, 0.6).finished());
-  s.qdd.push_back((VecX(6) << -1.0, 0.8, 1.5, -0.7, 1.2, -0.9).finished());
+  s.q.push_back(model.home() + (VecX(6) << 0.03, -0.02, 0.04, 0.05, -0.04, 0.06).finished().head(k));
+  s.qd.push_back((VecX(6) << 0.3, -0.2, 0.1, 0.4, -0.5, 0.6).finished().head(k));
+  s.qdd.push_back((VecX(6) << -1.0, 0.8, 1.5, -0.7, 1.2, -0.9).finished().head(k));
   return s;
 }
 
@@ -142,16 +218,16 @@ std::string json_vector(const VecX& v) {
   return text + "]";
 }
 
-// "stewart_check": the sample and the forces of the pipeline there.
-std::string stewart_check(const Model& model) {
-  const Samples s = stewart_check_sample(model);
+// "<prefix>check": the sample and the forces of the pipeline there.
+std::string check(const Model& model, const std::string& prefix) {
+  const Samples s = check_sample(model);
   Data data(model);
   const Status status = evaluate(model, data, s.q[0], s.qd[0], s.qdd[0]);
   if (status != Status::ok) {
-    std::fprintf(stderr, "bench_core: the Gough-Stewart check sample failed: %s\n", describe(status));
+    std::fprintf(stderr, "bench_core: the %scheck sample failed: %s\n", prefix.c_str(), describe(status));
     std::exit(1);
   }
-  return "\"stewart_check\": {\"q\": " + json_vector(s.q[0]) + ", \"qd\": " + json_vector(s.qd[0]) +
+  return "\"" + prefix + "check\": {\"q\": " + json_vector(s.q[0]) + ", \"qd\": " + json_vector(s.qd[0]) +
          ", \"qdd\": " + json_vector(s.qdd[0]) + ", \"force\": " + json_vector(data.force) + "}";
 }
 
@@ -292,8 +368,9 @@ void check_rk4(const Model& model, const Samples& s, const VecX& force, const st
 }
 
 // Every figure of one member, as "prefix<stage>_ns": value pairs.
-std::string bench_member(const Model& model, size_t n, int passes, const std::string& prefix, double& checksum) {
-  const Samples s = random_samples(model, n, 20261212, 0.1);
+std::string bench_member(const Model& model, size_t n, int passes, const std::string& prefix, double reach,
+                         double& checksum) {
+  const Samples s = random_samples(model, n, 20261212, reach);
   Bench bench(model, s, passes);
 
   const Step none = [](Data&, size_t) {};
@@ -381,10 +458,21 @@ int main(int argc, char** argv) {
     return 2;
   }
   double checksum = 0.0;
-  const std::string paper = bench_member(Model(), n, passes, "", checksum);
-  const Model stewart_model(gough_stewart());
-  const std::string stewart = bench_member(stewart_model, n, passes, "stewart_", checksum);
-  std::printf("{\"samples\": %zu, \"passes\": %d, \"march\": \"%s\", %s, %s, %s, \"checksum\": %.17g}\n", n, passes,
-              PARADYN_BENCH_MARCH, paper.c_str(), stewart.c_str(), stewart_check(stewart_model).c_str(), checksum);
+  const std::string paper = bench_member(Model(), n, passes, "", 0.1, checksum);
+  std::string members;
+  // Each member's samples within `reach` (m, rad) of home: a 6-RUS platform's
+  // cranks reach less far than the Gough-Stewart's legs.
+  const struct {
+    const char* prefix;
+    Mechanism mechanism;
+    double reach;
+  } members_timed[] = {{"stewart_", gough_stewart(), 0.1}, {"rus_stewart_", rus_stewart(), 0.05}, {"delta_", delta(), 0.1}};
+  for (const auto& member : members_timed) {
+    const Model model(member.mechanism);
+    members += ", " + bench_member(model, n, passes, member.prefix, member.reach, checksum) + ", " +
+               check(model, member.prefix);
+  }
+  std::printf("{\"samples\": %zu, \"passes\": %d, \"march\": \"%s\", %s%s, \"checksum\": %.17g}\n", n, passes,
+              PARADYN_BENCH_MARCH, paper.c_str(), members.c_str(), checksum);
   return 0;
 }

@@ -41,19 +41,22 @@ def bench():
     return module
 
 
-def stewart_check(robot, relative_error=0.0):
-    """bench_core's stewart_check as the preset's own forces would give it,
+def member_check(robot, relative_error=0.0):
+    """bench_core's check of a member as its preset's own forces would give it,
     one of them off by `relative_error` of the largest."""
-    q = robot.home + np.array([0.03, -0.02, 0.04, 0.05, -0.04, 0.06])
-    qd, qdd = np.array([0.3, -0.2, 0.1, 0.4, -0.5, 0.6]), np.array([-1.0, 0.8, 1.5, -0.7, 1.2, -0.9])
+    k = len(robot.home)
+    q = robot.home + np.array([0.03, -0.02, 0.04, 0.05, -0.04, 0.06])[:k]
+    qd, qdd = np.array([0.3, -0.2, 0.1, 0.4, -0.5, 0.6])[:k], np.array([-1.0, 0.8, 1.5, -0.7, 1.2, -0.9])[:k]
     force = robot.evaluate(q[None], qd[None], qdd[None], outputs=("force",)).force[0]
-    force[2] += relative_error * np.abs(force).max()
+    force[-1] += relative_error * np.abs(force).max()
     return {"q": q.tolist(), "qd": qd.tolist(), "qdd": qdd.tolist(), "force": force.tolist()}
 
 
-def test_bench_core_must_time_the_preset(bench):
-    robot = paradyn.Robot.from_config(bench.STEWART)
-    bench.check_same_stewart({"stewart_check": stewart_check(robot, 0.5e-12)}, robot, "bench-native")
-    for wrong in ({"stewart_check": stewart_check(robot, 2e-12)}, {}):
+@pytest.mark.parametrize("prefix", ["stewart", "rus_stewart", "delta"])
+def test_bench_core_must_time_the_preset(bench, prefix):
+    robot = paradyn.Robot.from_config(bench.CPP_MEMBERS[prefix])
+    bench.check_same_member({f"{prefix}_check": member_check(robot, 0.5e-12)}, prefix, "bench-native")
+    for wrong in ({f"{prefix}_check": member_check(robot, 2e-12)}, {}):
         with pytest.raises(SystemExit, match=r"^bench: .*bench-native"):
-            bench.check_same_stewart(wrong, robot, "bench-native")
+            bench.check_same_member(wrong, prefix, "bench-native")
+

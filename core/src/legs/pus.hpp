@@ -110,8 +110,8 @@ inline void place_bodies(const PusLeg& pus, const Leg& leg, const Vec3& hooke_ce
 // The regressor's bodies: the slider, which only translates, and the rod
 // about the Hooke centre.
 inline LegInertialBodies inertial_bodies(const PusLeg& pus) {
-  return {{{{"slider", InertialKind::point_mass, 0, ReferencePoint::origin, 1.0, {pus.slider_mass, 0.0, 0.0, 0.0}},
-            {"rod", InertialKind::axial, 2, ReferencePoint::origin, 1.0, pus.rod}}},
+  return {{{{"slider", InertialKind::point_mass, 0, ReferencePoint::origin, 1.0, {pus.slider_mass, 0.0, 0.0, 0.0}, {}},
+            {"rod", InertialKind::axial, 2, ReferencePoint::origin, 1.0, pus.rod, {}}}},
           2};
 }
 

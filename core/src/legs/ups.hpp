@@ -99,8 +99,8 @@ inline void place_bodies(const UpsLeg& ups, const Leg& leg, const Vec3& hooke_ce
 inline LegInertialBodies inertial_bodies(const UpsLeg& ups) {
   AxialBody piston = ups.piston;
   piston.com = ups.piston_length - ups.piston.com;
-  return {{{{"cylinder", InertialKind::axial, 1, ReferencePoint::origin, 1.0, ups.cylinder},
-            {"piston", InertialKind::axial, 2, ReferencePoint::ball_joint, -1.0, piston}}},
+  return {{{{"cylinder", InertialKind::axial, 1, ReferencePoint::origin, 1.0, ups.cylinder, {}},
+            {"piston", InertialKind::axial, 2, ReferencePoint::ball_joint, -1.0, piston, {}}}},
           2};
 }
 
