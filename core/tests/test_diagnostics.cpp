@@ -29,6 +29,26 @@ TEST(Diagnostics, PaperHomePoseAngles) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(d.ball_angle(i), std::acos(-1.0) / 3.0, 1e-14);
 }
 
+TEST(Diagnostics, HookeAngleIsTheJointsOwnDeflection) {
+  // The angle its two turns make between the leg axis and its home axis,
+  // Rot(u, phi10) Rot(w0, phi21) n0 against n0: measured in the body that
+  // carries the joint, whether the base, a slider or a RUS crank turning.
+  Random random(12);
+  for (const auto kind : kKinds) {
+    const Model model(random.member(kind));
+    const Data data = evaluated(model, testing::random_motion(random, model), 0.0);
+    Diagnostics d;
+    diagnostics(model, data, d);
+    for (int i = 0; i < model.legs(); ++i) {
+      const Leg& leg = model.leg(i);
+      const Vec3 turned = Eigen::AngleAxisd(data.phi10(i), leg.hooke_axis) *
+                          (Eigen::AngleAxisd(data.phi21(i), leg.hooke_second_axis) * leg.home_axis);
+      const double angle = std::atan2(turned.cross(leg.home_axis).norm(), turned.dot(leg.home_axis));
+      EXPECT_NEAR(d.hooke_angle(i), angle, 1e-13) << kind_name(kind) << " leg " << leg.name;
+    }
+  }
+}
+
 // sqrt(sum sigma^2 * sum sigma^-2) / k of A D: the normalised Frobenius
 // condition number from the singular values.
 double from_singular_values(const MatX& a, const VecX& scale) {
