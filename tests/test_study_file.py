@@ -262,6 +262,15 @@ def test_limit_violations_counts_the_samples_past_the_design_s_limits(tmp_path):
     assert rows["limit_violations"][0] == 0 < rows["limit_violations"][1] < rows["limit_violations"][2]
 
 
+@pytest.mark.parametrize("base, force, stroke", [("paper.toml", "N", "m"), ("delta.toml", "N m", "rad"),
+                                                 ("gough_stewart.toml", "N", "m")])
+def test_an_actuator_objective_is_in_the_actuators_own_units(tmp_path, base, force, stroke):
+    # A RUS motor's force is its torque and its stroke its crank's angle.
+    study = load_study(write_study(tmp_path, f'base = "{base}"\n[[parameter]]\nkey = "platform.mass"\n'
+                                             'values = [1.0, 2.0]\n', base=base))
+    assert (study.unit("peak_force"), study.unit("stroke_range"), study.unit("peak_power")) == (force, stroke, "W")
+
+
 def test_the_docs_list_every_objective_as_the_registry_has_it():
     text = (EXAMPLES.parent / "docs" / "studies.md").read_text(encoding="utf-8")
     table = text.split("<!-- objectives:")[1].split("<!-- end objectives -->")[0]

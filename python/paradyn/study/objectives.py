@@ -58,6 +58,9 @@ class Objective:
         no motion.
     workspace : bool
         Whether it reads the workspace map.
+    actuator_output : str or None
+        The actuator output whose units it takes on a robot whose actuators
+        differ (``"force"``: N, a RUS motor's N m); `unit` is the prismatic one.
     """
 
     unit: str
@@ -66,6 +69,7 @@ class Objective:
     value: Callable[[Evaluation], float]
     outputs: tuple = ()
     workspace: bool = False
+    actuator_output: str | None = None
 
 
 def _energy(e):
@@ -80,8 +84,8 @@ def _worst_singularity(e):
 
 OBJECTIVES: dict[str, Objective] = {
     "peak_force": Objective(
-        "N", "lower", "the largest absolute actuator force over the motion, any leg",
-        lambda e: float(np.abs(e.motion.force).max()), outputs=("force",)),
+        "N", "lower", "the largest absolute actuator force over the motion, any leg (a RUS motor's torque, N m)",
+        lambda e: float(np.abs(e.motion.force).max()), outputs=("force",), actuator_output="force"),
     "peak_power": Objective(
         "W", "lower", "the largest absolute actuator power over the motion, any leg",
         lambda e: float(np.abs(e.motion.power).max()), outputs=("power",)),
@@ -89,8 +93,9 @@ OBJECTIVES: dict[str, Objective] = {
         "J", "lower", "the work the actuators deliver over the motion: the integral over t of the sum of their "
         "absolute powers (trapezoidal rule; no actuator recovers energy)", _energy, outputs=("power",)),
     "stroke_range": Objective(
-        "m", "lower", "the longest stroke travel an actuator needs: the largest max - min of a leg's stroke",
-        lambda e: float(np.ptp(e.motion.stroke, axis=0).max()), outputs=("stroke",)),
+        "m", "lower", "the longest stroke travel an actuator needs: the largest max - min of a leg's stroke (a RUS "
+        "crank's angle, rad)",
+        lambda e: float(np.ptp(e.motion.stroke, axis=0).max()), outputs=("stroke",), actuator_output="stroke"),
     "worst_singularity": Objective(
         "-", "lower", "the largest singularity measure over the motion, of the Jacobian or of a leg "
         "(1: isotropic; docs/method.md)", _worst_singularity, outputs=("jacobian_cond", "leg_cond")),

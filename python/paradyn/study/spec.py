@@ -54,7 +54,7 @@ import numpy as np
 from ..errors import ConfigError
 from ..io.config import config_from_document, read_toml
 from ..io.toml_values import InvalidValue, checked_number, checked_table, describe, unknown_key
-from ..robot import Robot
+from ..robot import Robot, actuator_unit
 from ..workspace import MAX_POSES, volume_unit
 from .objectives import OBJECTIVES
 
@@ -214,7 +214,10 @@ class Study:
         the ``[workspace]`` grid's mapped coordinates (m^3 for positions)."""
         if name == "workspace_volume" and self.workspace is not None:
             return volume_unit(self.base_robot.joint_types, self.workspace)
-        return OBJECTIVES[name].unit
+        objective = OBJECTIVES[name]
+        if objective.actuator_output:  # in the actuators' own units: N or N m, m or rad
+            return actuator_unit(self.base_robot.actuator_joints, objective.actuator_output)
+        return objective.unit
 
 
 def load_study(path) -> Study:
