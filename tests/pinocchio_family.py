@@ -452,7 +452,8 @@ class FamilyReference:
                 home_leg = home_leg - leg["home_stroke"] * leg["axis"]
             if leg["kind"] == "RUS":  # from the crank tip at the home stroke
                 turn = pin.AngleAxis(leg["home_stroke"], leg["axis"]).matrix()
-                home_leg = platform["origin"] + leg["platform"] - (leg["base"] + turn @ (leg["crank_tip"] - leg["base"]))
+                tip = leg["base"] + turn @ (leg["crank_tip"] - leg["base"])
+                home_leg = platform["origin"] + leg["platform"] - tip
             frame = _hooke_frame(leg["hooke_axis"], home_leg / np.linalg.norm(home_leg))
             # n0 in the Hooke frame (u, w0, v) is (-cos beta, 0, sin beta),
             # written so (components within [-1, 1], the w0 one exactly 0)

@@ -508,3 +508,33 @@ def test_robot_from_config_takes_a_config_already_read(tmp_path):
     with pytest.raises(ConfigError, match=r"bad\.toml: cylinder\.mass must be positive"):
         paradyn.Robot.from_config(bad)
     assert math.isclose(paradyn.Robot.from_config(None).home_height, 0.75)
+
+
+def test_a_rus_leg_s_rod_length_turns_its_crank_at_home_and_is_written_back():
+    import tomllib
+
+    from paradyn.io.config import config_from_document
+    from paradyn.io.config_writer import mechanism_document
+
+    document = tomllib.loads((pathlib.Path(__file__).resolve().parent.parent / "examples" / "delta.toml").read_text(
+        encoding="utf-8"))
+    leg = document["leg"][1]
+    ball = np.add(document["platform"]["origin"], leg["platform"])
+    length = float(np.linalg.norm(ball - leg["crank_tip"]))
+    leg["rod_length"] = length - 0.01
+    robot = paradyn.Robot.from_config(config_from_document(document))
+    k = len(robot.coordinates)
+    sample = robot.evaluate_one(robot.home, np.zeros(k), np.zeros(k))
+    # The crank tip at home, crank_tip turned by the home stroke about the motor axis, is the rod's length from
+    # the ball joint; the Hooke angles' zero is the home pose.
+    axis = np.asarray(leg["axis"]) / np.linalg.norm(leg["axis"])
+    angle = float(sample["stroke"][1])
+    arm = np.subtract(leg["crank_tip"], leg["base"])
+    turned = arm * np.cos(angle) + np.cross(axis, arm) * np.sin(angle) + axis * (axis @ arm) * (1 - np.cos(angle))
+    tip = leg["base"] + turned
+    assert np.linalg.norm(ball - tip) == pytest.approx(length - 0.01, rel=1e-14)
+    assert 0.0 < abs(angle) < 0.2 and np.allclose(sample["base_joint"][1], tip, rtol=0, atol=1e-14)
+    assert float(sample["phi10"][1]) == pytest.approx(0.0, abs=1e-14)
+    assert float(sample["phi21"][1]) == pytest.approx(0.0, abs=1e-14)
+    written = mechanism_document(robot.model.mechanism)["leg"][1]
+    assert written["rod_length"] == length - 0.01 and written["crank_tip"] == leg["crank_tip"]

@@ -32,6 +32,7 @@ platform's mass already takes MuJoCo 30 mm off in them.
 """
 
 import math
+import tomllib
 from pathlib import Path
 
 import mujoco
@@ -44,6 +45,7 @@ from presets import WITH_PAPER
 import paradyn
 from paradyn.cli import main
 from paradyn.export import mjcf as export
+from paradyn.io.config import config_from_document
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 PRESETS = WITH_PAPER
@@ -205,6 +207,21 @@ def test_the_loops_close_at_home(member):
     assert np.abs(data.efc_pos).max() < HOME_CLOSURE
     gaps = [data.site(f"{leg}_tip").xpos - data.site(f"{leg}_ball").xpos for leg in member.robot.legs]
     assert np.abs(gaps).max() < HOME_CLOSURE
+
+
+@pytest.mark.parametrize("name", ["hexaglide", "delta"])
+def test_a_rod_of_its_own_length_closes_its_loop_at_home_too(name):
+    # A calibrated rod_length moves the slider or turns the crank at home:
+    # MuJoCo's tree is built at that home pose.
+    document = tomllib.loads((EXAMPLES / f"{name}.toml").read_text(encoding="utf-8"))
+    leg = document["leg"][0]
+    centre = np.asarray(leg.get("crank_tip", leg["base"]), dtype=float)
+    leg["rod_length"] = float(np.linalg.norm(np.add(document["platform"]["origin"], leg["platform"]) - centre)) + 5e-3
+    robot = paradyn.Robot.from_config(config_from_document(document, label=name))
+    model = mujoco.MjModel.from_xml_string(export.mjcf(robot))
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    assert np.abs(data.efc_pos).max() < HOME_CLOSURE
 
 
 def test_the_tree_takes_paradyns_poses(member):

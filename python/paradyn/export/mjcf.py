@@ -173,9 +173,15 @@ def _pus_bodies(leg, own, stroke):
     ]
 
 
+def _turned(axis, angle, v):
+    """`v` turned by `angle` about the unit `axis` (Rodrigues)."""
+    axis, v = np.asarray(axis, dtype=float), np.asarray(v, dtype=float)
+    return v * np.cos(angle) + np.cross(axis, v) * np.sin(angle) + axis * (axis @ v) * (1.0 - np.cos(angle))
+
+
 def _rus_bodies(leg, own, stroke):
     name, base, n0, u, w0 = leg.name, leg.base, leg.home_axis, leg.hooke_axis, leg.hooke_second_axis
-    tip = np.asarray(own.crank_tip)  # the Hooke centre at home, the crank's zero
+    tip = base + _turned(own.motor_axis, stroke, np.asarray(own.crank_tip) - base)  # the Hooke centre at home
     ball = tip + own.rod_length * n0
     crank = own.crank
     return [

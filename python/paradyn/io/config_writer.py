@@ -59,6 +59,7 @@ def _rus_keys(leg):
     rod = _axial(leg.rod)
     rod.pop("length", None)
     entry = {"axis": _vector(leg.axis), "crank_tip": _vector(leg.crank_tip)}
+    _set(entry, "rod_length", leg.rod_length)
     if leg.crank is not None:
         crank = {"mass": float(leg.crank.mass), "inertia": _matrix(leg.crank.inertia)}
         _set(crank, "com", leg.crank.com, _vector)
