@@ -27,7 +27,7 @@ import paradyn
 from paradyn import schema
 from paradyn.io.config import Trajectory
 from paradyn.io.results_csv import reaction_sources, result_sources
-from paradyn.io.sizing_csv import SIZING_COLUMNS
+from paradyn.io.sizing_csv import DRIVE_COLUMNS, SIZING_COLUMNS
 from paradyn.limits import Limits
 from paradyn.robot import OUTPUTS, REACTIONS
 
@@ -163,8 +163,9 @@ def keys_table(keys):
     return "\n".join(rows) + "\n"
 
 
-ACTUATOR_KEYS = (*schema.ACTUATOR, *schema.LEG_ACTUATOR)
-"""The hydraulic legs' keys, documented in actuators.md rather than config.md or mechanisms.md."""
+ACTUATOR_KEYS = (*schema.ACTUATOR, *schema.LEG_ACTUATOR, *schema.DRIVE, *schema.LEG_DRIVE)
+"""The hydraulic legs' and the electric drives' keys, documented in actuators.md rather than config.md or
+mechanisms.md."""
 
 
 def _elsewhere(key):
@@ -173,13 +174,14 @@ def _elsewhere(key):
 
 CONFIG_TABLES = {
     f"keys_{table or 'top'}": (lambda table=table: keys_table(schema.keys_in(schema.PAPER, table).values()))
-    for table in ("", *schema.tables_of(schema.PAPER)) if table != "actuator"
+    for table in ("", *schema.tables_of(schema.PAPER)) if table not in ("actuator", "drive")
 }
 
 FAMILY_TABLES = {
     f"family_{table or 'top'}": (lambda table=table: keys_table(
         key for key in schema.keys_in(schema.FAMILY, table).values() if not _elsewhere(key)))
-    for table in ("", *schema.tables_of(schema.FAMILY)) if table not in ("limits", "actuator", "leg.actuator")
+    for table in ("", *schema.tables_of(schema.FAMILY))
+    if table not in ("limits", "actuator", "leg.actuator", "drive", "leg.drive")
 }
 
 def home_measures_table():
@@ -204,10 +206,20 @@ def sizing_csv_table():
     return "\n".join(rows) + "\n"
 
 
+def drive_csv_table():
+    """The columns of sizing.csv with a [drive]."""
+    rows = ["| column | unit | meaning |", "| --- | --- | --- |"]
+    rows += [f"| `{name}` | {_cell(unit)} | {_cell(meaning)} |" for name, (unit, meaning, _) in DRIVE_COLUMNS.items()]
+    return "\n".join(rows) + "\n"
+
+
 ACTUATOR_TABLES = {
     "keys_actuator": lambda: keys_table(schema.ACTUATOR),
     "keys_leg.actuator": lambda: keys_table(schema.LEG_ACTUATOR),
     "sizing_csv": sizing_csv_table,
+    "keys_drive": lambda: keys_table(schema.DRIVE),
+    "keys_leg.drive": lambda: keys_table(schema.LEG_DRIVE),
+    "drive_csv": drive_csv_table,
 }
 
 PAGES = {"results.md": RESULTS_TABLES, "config.md": CONFIG_TABLES, "mechanisms.md": FAMILY_TABLES,

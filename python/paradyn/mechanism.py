@@ -15,6 +15,7 @@ and axes are in the base frame at the home pose unless noted.
 from dataclasses import dataclass
 
 from .actuator import LegActuator
+from .drive import LegDrive
 
 Vector = tuple[float, float, float]
 Matrix = tuple[Vector, Vector, Vector]
@@ -233,6 +234,9 @@ class Leg:
     actuator : LegActuator
         Its hydraulic cylinder and valve where they differ from the
         config's ``[actuator]`` table (docs/actuators.md).
+    drive : LegDrive
+        Its electric motor and gearbox or screw where they differ from the
+        config's ``[drive]`` table (docs/actuators.md).
     """
 
     name: str
@@ -252,6 +256,7 @@ class Leg:
     crank: Crank | None = None
     friction: Friction = Friction()
     actuator: LegActuator = LegActuator()
+    drive: LegDrive = LegDrive()
 
 
 @dataclass(frozen=True)

@@ -347,7 +347,38 @@ LEG_ACTUATOR = (
 """A ``[[leg]]``'s ``actuator`` inline table: the ``[actuator]`` keys a leg may
 set for itself; absent ones take the ``[actuator]`` table's."""
 
-PAPER = (*PAPER_ROBOT, *PAPER_TRAJECTORY, *LIMITS, *ACTUATOR)
+DRIVE = (
+    Key("drive.ratio", "size", "—", "RUS: the gearbox's ratio `N`, motor turns per crank turn; `\"size\"`: the "
+        "ratio of least RMS motor torque within `max_speed`", shown_default="required for RUS legs",
+        constraint="> 0"),
+    Key("drive.lead", "size", "m", "UPS, PUS: the screw's lead `L`, travel per motor turn (`N = 2π / L` rad/m); "
+        "`\"size\"`: the lead of least RMS motor torque within `max_speed`", shown_default="required for UPS and "
+        "PUS legs", constraint="> 0"),
+    Key("drive.efficiency", "number", "—", "`η` of the gearbox or screw, at most 1: the motor gives `f / (N η)` "
+        "driving the load, takes back `f η / N` driven by it", 0.9, constraint="> 0"),
+    Key("drive.rotor_inertia", "number", "kg m²", "`J_m`, the rotor's inertia, the transmission's input included, "
+        "not already in a RUS leg's `crank.inertia`", 0.0, constraint="≥ 0"),
+    Key("drive.rated_torque", "number", "N m", "the motor's continuous torque: at least the RMS torque of the "
+        "motions", required=True, constraint="> 0"),
+    Key("drive.peak_torque", "number", "N m", "the motor's peak torque: at least the motions' peak", required=True,
+        constraint="> 0"),
+    Key("drive.rated_speed", "number", "rad/s", "the motor's rated speed: at least the RMS speed of the motions",
+        derived="max_speed", constraint="> 0"),
+    Key("drive.max_speed", "number", "rad/s", "the motor's largest speed: at least the motions' peak; the bound of "
+        "a sized ratio or lead", required=True, constraint="> 0"),
+)
+"""The ``[drive]`` keys: every leg's servo motor and gearbox or screw (docs/actuators.md)."""
+
+LEG_DRIVE = (
+    Key("leg.drive", "table", "—", "this leg's motor and transmission where they differ from `[drive]`",
+        shown_default="the `[drive]` values"),
+    *(dataclasses.replace(key, path=f"leg.drive.{key.name}", default=None, required=False, derived=None,
+                          shown_default="the `[drive]` value") for key in DRIVE),
+)
+"""A ``[[leg]]``'s ``drive`` inline table: the ``[drive]`` keys a leg may set
+for itself; absent ones take the ``[drive]`` table's."""
+
+PAPER = (*PAPER_ROBOT, *PAPER_TRAJECTORY, *LIMITS, *ACTUATOR, *DRIVE)
 """Every key of a config of the paper's robot."""
 
 _UPS, _PUS, _RUS = ("UPS",), ("PUS",), ("RUS",)
@@ -432,9 +463,11 @@ FAMILY = (
         shown_default="none"),
     *_FRICTION,
     *LEG_ACTUATOR,
+    *LEG_DRIVE,
     *FAMILY_TRAJECTORY,
     *LIMITS,
     *ACTUATOR,
+    *DRIVE,
 )
 """Every key of a config of a family member (``[[chain]]`` and ``[[leg]]``)."""
 

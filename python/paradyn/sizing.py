@@ -214,8 +214,8 @@ def require_cylinders(robot):
     """ConfigError naming the first leg without a hydraulic cylinder to size (a RUS leg's motor)."""
     for leg, kind in zip(robot.legs, robot.leg_kinds):
         if BUCKLING_LENGTH[kind] is None:
-            raise ConfigError(f"leg {leg}: a {kind} leg has no hydraulic cylinder; paradyn size sizes the "
-                              "cylinders of UPS and PUS legs")
+            raise ConfigError(f"leg {leg}: a {kind} leg has no hydraulic cylinder: give a [drive] table to size "
+                              "its motor (docs/actuators.md)")
 
 
 def demands(robot, runs, limits):
@@ -340,7 +340,7 @@ def _net(mean, peak):
     return 0.0 if abs(mean) <= ROUND_OFF * float(peak) else mean
 
 
-def _time_mean(runs, values):
+def time_mean(runs, values):
     """The mean over the motions' total time of per-sample `values` (one
     array per run), by the trapezoidal rule; the plain mean if no time passes."""
     total = sum(float(r["t"][-1] - r["t"][0]) for r in runs)
@@ -410,13 +410,13 @@ def size_legs(robot, config, runs, *, labels=None, threads=None) -> Sizing:
             cap_pressure=(demand.push + p_r * a2) / a1, rod_pressure=(demand.pull + p_r * a1) / a2,
             buckling_load=euler_load(rod, demand.buckling_length, actuator.rod_modulus),
             peak_speed=peak_speed,
-            peak_cap_flow=a1 * peak_speed, mean_cap_flow=a1 * _time_mean(runs, speed),
-            peak_rod_flow=a2 * peak_speed, mean_rod_flow=a2 * _time_mean(runs, speed),
-            peak_supply_flow=float(max(f.max() for f in drawn)), mean_supply_flow=_time_mean(runs, drawn),
+            peak_cap_flow=a1 * peak_speed, mean_cap_flow=a1 * time_mean(runs, speed),
+            peak_rod_flow=a2 * peak_speed, mean_rod_flow=a2 * time_mean(runs, speed),
+            peak_supply_flow=float(max(f.max() for f in drawn)), mean_supply_flow=time_mean(runs, drawn),
             peak_hydraulic_power=(p_s - p_r) * float(max(f.max() for f in drawn)),
-            mean_hydraulic_power=(p_s - p_r) * _time_mean(runs, drawn),
+            mean_hydraulic_power=(p_s - p_r) * time_mean(runs, drawn),
             peak_mechanical_power=float(max(np.abs(p).max() for p in power)),
-            mean_mechanical_power=_net(_time_mean(runs, power), max(np.abs(p).max() for p in power)),
+            mean_mechanical_power=_net(time_mean(runs, power), max(np.abs(p).max() for p in power)),
             valve_flow=a1 * peak_speed * math.sqrt(own.valve_rated_drop / actuator.valve_pressure_used),
             valve_rated_flow=own.valve_rated_flow, dead_volume_cap=own.dead_volume_cap,
             dead_volume_rod=own.dead_volume_rod,
@@ -425,7 +425,7 @@ def size_legs(robot, config, runs, *, labels=None, threads=None) -> Sizing:
         ))
     pump_flow = float(max(f.max() for f in supply))
     strokes_from = "limits" if limits.stroke_min is not None and limits.stroke_max is not None else "motions"
-    return Sizing(tuple(legs), actuator, pump_flow, _time_mean(runs, supply), p_s * pump_flow, strokes_from)
+    return Sizing(tuple(legs), actuator, pump_flow, time_mean(runs, supply), p_s * pump_flow, strokes_from)
 
 
 def design_warnings(sizing, lowest_frequency, bandwidth):

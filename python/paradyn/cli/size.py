@@ -1,6 +1,6 @@
-"""``paradyn size``: size the hydraulic legs for the config's motion (and
-more motions), print a table per leg, write sizing.csv, frequencies.csv and
-the natural frequencies' plots. Files are written whole or not at all, after
+"""``paradyn size``: size the hydraulic legs (or, with a ``[drive]``, the
+electric drives) for the config's motion (and more motions), print a table
+per leg, write sizing.csv, frequencies.csv and the natural frequencies' plots. Files are written whole or not at all, after
 every computation has succeeded."""
 
 import sys
@@ -9,13 +9,14 @@ from argparse import ArgumentTypeError
 import numpy as np
 
 from ..errors import ConfigError, LimitError, ParadynError, PoseError
+from ..drive_sizing import size_drives
 from ..io.motion_csv import read_motion_csv
-from ..io.sizing_csv import write_frequencies_csv, write_sizing_csv
+from ..io.sizing_csv import write_drive_csv, write_frequencies_csv, write_sizing_csv
 from ..limits import LimitMonitor
 from ..sizing import (design_warnings, frequency_map, motion_bandwidth, natural_frequencies, require_cylinders,
                       size_legs)
 from ..viz.sizing_plots import save_sizing_plots
-from ..viz.sizing_report import SIZES_NOTE, pump_lines, sizing_rows
+from ..viz.sizing_report import SIZES_NOTE, drive_rows, pump_lines, sizing_rows
 from .common import FORMATTER, add_config_argument, finite_number, load, output_folder, positive_integer
 from .run import table_text
 
@@ -43,12 +44,19 @@ and the table is printed, with the pump. A warning (stderr) when a given
 size or valve falls short, or when the lowest natural frequency comes within
 actuator.bandwidth_factor of the motions' bandwidth (--bandwidth, or the
 frequency below which 99 % of the stroke accelerations' energy lies).
+
+With a [drive] table instead (a servo motor turning each RUS leg's crank
+through a gearbox, or each UPS or PUS leg's ball screw; docs/actuators.md):
+each motor's peak and RMS torque, peak and RMS speed, peak power, the power
+and energy it regenerates and the margins of its ratings, and the gear
+ratio or lead of least RMS torque within its largest speed where "size" is
+asked; sizing.csv then holds those, one row per leg.
 """
 
 
 def add_command(commands):
     """Add ``size`` to the sub-commands of ``paradyn``."""
-    size = commands.add_parser("size", help="size the hydraulic legs; write sizing.csv and frequency plots",
+    size = commands.add_parser("size", help="size the hydraulic legs or electric drives; write sizing.csv",
                                description=_SIZE_DESCRIPTION, formatter_class=FORMATTER)
     add_config_argument(size)
     size.add_argument("--out", metavar="DIR", default=DEFAULT_OUT, help=f"output folder (default: {DEFAULT_OUT})")
@@ -106,10 +114,49 @@ def _map_axes(robot, runs, given, points):
     return axes
 
 
+def _print_table(what, runs, robot, rows):
+    """The command's heading and its table: a row per quantity, a column per leg."""
+    print(f"paradyn size: {what}, {len(runs)} motion{'s' if len(runs) > 1 else ''}: "
+          + "; ".join(label for label, _ in runs))
+    print()
+    print(table_text([("", "unit", *(f"leg {leg}" for leg in robot.legs)),
+                      *((label, unit, *cells) for label, unit, cells in rows)]))
+
+
+def _drives_command(args, setup):
+    """``paradyn size`` of a config with a ``[drive]``: each leg's motor along the motions."""
+    robot, config, what = setup.robot, setup.config, setup.what
+    if config.actuator is not None:
+        raise ConfigError(f"{what}: drive: paradyn size sizes hydraulic cylinders ([actuator]) or electric drives "
+                          "([drive]), not both in one config")
+    out = output_folder(args.out)
+    runs = _runs(setup, args.motion)
+    own = [leg.drive for leg in config.mechanism.legs] if config.mechanism is not None else None
+    try:
+        drives = size_drives(robot, config.drive, [results for _, results in runs], own)
+    except ConfigError as error:
+        raise ConfigError(f"{what}: {error}") from None
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        path = out / "sizing.csv"
+        write_drive_csv(path, drives)
+    except OSError as error:
+        raise ParadynError(f"cannot write {error.filename or out}: {error.strerror or error}") from None
+    _print_table(what, runs, robot, drive_rows(drives))
+    for leg in drives:
+        for problem in leg.problems:
+            print(f"paradyn: warning: leg {leg.leg}: {problem}", file=sys.stderr)
+    print()
+    print(f"wrote {path}")
+    return 0
+
+
 def size_command(args):
     """``paradyn size``: size, compute the frequencies, write, print."""
     setup = load(args.config)
     robot, config, what = setup.robot, setup.config, setup.what
+    if config.drive is not None:
+        return _drives_command(args, setup)
     try:
         require_cylinders(robot)
     except ConfigError as error:
@@ -145,11 +192,7 @@ def size_command(args):
     except OSError as error:
         raise ParadynError(f"cannot write {error.filename or out}: {error.strerror or error}") from None
 
-    print(f"paradyn size: {what}, {len(runs)} motion{'s' if len(runs) > 1 else ''}: "
-          + "; ".join(label for label, _ in runs))
-    print()
-    print(table_text([("", "unit", *(f"leg {leg}" for leg in robot.legs)),
-                      *((label, unit, *cells) for label, unit, cells in sizing_rows(sizing))]))
+    _print_table(what, runs, robot, sizing_rows(sizing))
     print(SIZES_NOTE)
     print()
     for line in pump_lines(sizing):

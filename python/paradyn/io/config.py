@@ -51,6 +51,7 @@ from dataclasses import dataclass, field
 
 from .. import schema
 from ..actuator import SIZE_IT, Actuator, LegActuator
+from ..drive import Drive, LegDrive
 from ..errors import ConfigError
 from ..limits import Limits
 from ..mechanism import ChainJoint, Crank, Friction, Leg, Mechanism, Platform, Rod, Slider, Tube
@@ -61,7 +62,7 @@ _LIMIT_KEYS = schema.keys_in(schema.LIMITS, "limits")
 _TOP_LEVEL = ("gravity", *schema.tables_of(schema.PAPER), "chain", "leg")
 _FAMILY_TOP_LEVEL = ("gravity", *(table for table in schema.tables_of(schema.FAMILY) if "." not in table))
 _INLINE_TABLES = {"cylinder": Tube, "piston": Tube, "slider": Slider, "rod": Rod, "crank": Crank,
-                  "friction": Friction, "actuator": LegActuator}
+                  "friction": Friction, "actuator": LegActuator, "drive": LegDrive}
 _ENTRY_NOUNS = {"chain": "joint", "leg": "leg"}  # what an entry of each array is
 
 
@@ -125,6 +126,8 @@ class Config:
         for the built-in example.
     actuator : paradyn.actuator.Actuator or None
         The ``[actuator]`` table; None when the file has none.
+    drive : paradyn.drive.Drive or None
+        The ``[drive]`` table; None when the file has none.
     document : dict
         The document as read (empty for the built-in example): what a config
         written from this one keeps of it (:mod:`paradyn.io.config_writer`).
@@ -137,6 +140,7 @@ class Config:
     mechanism: Mechanism | None = None
     label: str | None = None
     actuator: Actuator | None = None
+    drive: Drive | None = None
     document: dict = field(default_factory=dict, compare=False, repr=False)
 
 
@@ -206,10 +210,11 @@ def config_from_document(document, *, label="document", source=None):
             robot, trajectory, limits = _parse(document, base)
             mechanism = None
         actuator = _actuator(document, mechanism)
+        drive = _drive(document, mechanism)
     except InvalidValue as problem:
         raise ConfigError(f"{label}: {problem}") from None
     return Config(robot=robot, trajectory=trajectory, limits=limits, source=source, mechanism=mechanism,
-                  label=label, actuator=actuator, document=document)
+                  label=label, actuator=actuator, drive=drive, document=document)
 
 
 def read_toml(source, label):
@@ -257,8 +262,8 @@ def _parse(document, base_dir):
             trajectory = _trajectory(value, base_dir, schema.PAPER_AMPLITUDES)
         elif name == "limits":
             limits = _limits(value)
-        elif name == "actuator":
-            continue  # read by _actuator
+        elif name in ("actuator", "drive"):
+            continue  # read by _actuator, _drive
         else:
             keys = schema.keys_in(schema.PAPER_ROBOT, name)
             for key, item in value.items():
@@ -318,6 +323,31 @@ def _actuator(document, mechanism):
         where = prefix if own.rod is not None else "actuator"
         raise InvalidValue(f"{where}.rod: must be below the bore ({bore!r} m), got {rod!r}")
     return actuator
+
+
+def _drive(document, mechanism):
+    """The ``[drive]`` table, or None; checked with the legs' own ``drive``
+    tables (`mechanism`'s, None for the paper's robot): every leg's
+    efficiency at most 1 and its rated speed at most its largest."""
+    legs = mechanism.legs if mechanism is not None else ()
+    if "drive" not in document:
+        for leg in legs:
+            if leg.drive != LegDrive():
+                raise InvalidValue(f"leg.{leg.name}.drive: set without a [drive] table (the motor's torques and "
+                                   "speed)")
+        return None
+    drive = Drive(**_table_values("drive", checked_table("drive", document["drive"]),
+                                  schema.keys_in(schema.DRIVE, "drive")))
+    for prefix, own in [("drive", LegDrive()), *((f"leg.{leg.name}.drive", leg.drive) for leg in legs)]:
+        resolved = drive.for_leg(own)
+        where = prefix if own.efficiency is not None else "drive"
+        if resolved.efficiency > 1.0:
+            raise InvalidValue(f"{where}.efficiency: must be at most 1, got {resolved.efficiency!r}")
+        if resolved.rated_speed is not None and resolved.rated_speed > resolved.max_speed:
+            where = prefix if own.rated_speed is not None or own.max_speed is not None else "drive"
+            raise InvalidValue(f"{where}.rated_speed: must be at most max_speed ({resolved.max_speed!r}), got "
+                               f"{resolved.rated_speed!r}")
+    return drive
 
 
 def _parse_family(document, base_dir):

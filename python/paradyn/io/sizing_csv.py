@@ -1,5 +1,6 @@
 """``sizing.csv`` (one row per leg: its cylinder, forces, pressures, flows,
-powers, valve and oil column) and ``frequencies.csv`` (the natural
+powers, valve and oil column; or, with a ``[drive]``, its motor's torques,
+speeds and powers) and ``frequencies.csv`` (the natural
 frequencies and the lowest mode along the motions), written whole or not at
 all. SI units;
 numbers are the shortest text that reads back to the same double."""
@@ -48,6 +49,35 @@ SIZING_COLUMNS = {
 """Column of ``sizing.csv`` -> (unit, meaning, its value of a :class:`paradyn.sizing.LegSizing`)."""
 
 
+DRIVE_COLUMNS = {
+    "leg": ("—", "the leg's name", lambda s: s.leg),
+    "ratio": ("—", "`N` of a RUS leg's gearbox, motor turns per crank turn (empty: a screw)",
+              lambda s: s.drive.ratio if s.drive.lead is None else None),
+    "lead": ("m", "`L` of a UPS or PUS leg's screw, travel per motor turn (empty: a gearbox)", lambda s: s.drive.lead),
+    "sized": ("—", "`ratio` or `lead` when picked here for the least RMS torque, else empty",
+              lambda s: ("ratio" if s.drive.lead is None else "lead") if s.sized else ""),
+    "transmission": ("rad/rad or rad/m", "`N` or `2π / L`: motor radians per crank radian or per metre of stroke",
+                     lambda s: s.ratio),
+    "efficiency": ("—", "`η` of the gearbox or screw", lambda s: s.drive.efficiency),
+    "rotor_inertia": ("kg m²", "`J_m`, the rotor's", lambda s: s.drive.rotor_inertia),
+    "peak_torque": ("N m", "the motor's largest `|τ_m|` over the motions", lambda s: s.peak_torque),
+    "rms_torque": ("N m", "its RMS over the motions' time", lambda s: s.rms_torque),
+    "peak_speed": ("rad/s", "the motor's largest `|ω_m|`", lambda s: s.peak_speed),
+    "rms_speed": ("rad/s", "its RMS", lambda s: s.rms_speed),
+    "peak_power": ("W", "the largest power the motor gives, `τ_m ω_m`", lambda s: s.peak_power),
+    "peak_regenerated_power": ("W", "the largest power the load gives back to the motor",
+                               lambda s: s.peak_regenerated_power),
+    "regenerated_energy": ("J", "what the load gives back over the motions", lambda s: s.regenerated_energy),
+    "rms_torque_margin": ("—", "`rated_torque / rms_torque − 1` (negative: the motor falls short)",
+                          lambda s: s.margins["rms_torque"]),
+    "peak_torque_margin": ("—", "`peak_torque / peak |τ_m| − 1`", lambda s: s.margins["peak_torque"]),
+    "rms_speed_margin": ("—", "`rated_speed / rms_speed − 1`", lambda s: s.margins["rms_speed"]),
+    "peak_speed_margin": ("—", "`max_speed / peak |ω_m| − 1`", lambda s: s.margins["peak_speed"]),
+}
+"""Column of ``sizing.csv`` with a ``[drive]`` -> (unit, meaning, its value of a
+:class:`paradyn.drive_sizing.DriveSizing`)."""
+
+
 def _cell(value):
     """A number as the shortest text that reads back to it; None as empty."""
     if value is None:
@@ -63,6 +93,16 @@ def write_sizing_csv(path, sizing):
         writer.writerow(SIZING_COLUMNS)
         for leg in sizing.legs:
             writer.writerow(_cell(get(leg)) for _, _, get in SIZING_COLUMNS.values())
+
+
+def write_drive_csv(path, drives):
+    """Write one row per leg of :func:`paradyn.drive_sizing.size_drives`'s list,
+    atomically (columns :data:`DRIVE_COLUMNS`)."""
+    with atomic_write(path, "w", encoding="utf-8", newline="") as file:
+        writer = csv.writer(file, lineterminator="\n")
+        writer.writerow(DRIVE_COLUMNS)
+        for leg in drives:
+            writer.writerow(_cell(get(leg)) for _, _, get in DRIVE_COLUMNS.values())
 
 
 def write_frequencies_csv(path, runs, coordinates, legs):

@@ -20,6 +20,40 @@ SIZES_NOTE = "bore and rod: the smallest ISO 3320 sizes that hold the motions, b
 """What the bore and rod cells of :func:`sizing_rows` are."""
 
 
+def drive_rows(drives):
+    """Each leg's drive (:func:`paradyn.drive_sizing.size_drives`), one row
+    per quantity, a cell per leg, in the units a designer reads (rpm, W).
+
+    Returns
+    -------
+    list of (str, str, list of str)
+        (quantity, unit, the legs' cells).
+    """
+    def row(label, unit, get, digits=4):
+        return label, unit, [f"{get(leg):.{digits}g}" for leg in drives]
+
+    def transmission(leg):  # a sized ratio or lead plain, a given one marked
+        value = f"{leg.drive.ratio:.4g}" if leg.drive.lead is None else f"{leg.drive.lead * 1000:.4g} mm"
+        return value + ("" if leg.sized else " given")
+
+    rpm = 60.0 / (2.0 * math.pi)
+    return [
+        ("ratio or lead", "—", [transmission(leg) for leg in drives]),
+        row("peak torque", "N m", lambda s: s.peak_torque),
+        row("motor's peak torque", "N m", lambda s: s.drive.peak_torque),
+        row("RMS torque", "N m", lambda s: s.rms_torque),
+        row("motor's rated torque", "N m", lambda s: s.drive.rated_torque),
+        row("peak speed", "rpm", lambda s: s.peak_speed * rpm),
+        row("motor's max speed", "rpm", lambda s: s.drive.max_speed * rpm),
+        row("RMS speed", "rpm", lambda s: s.rms_speed * rpm),
+        row("peak power", "W", lambda s: s.peak_power),
+        row("peak regenerated power", "W", lambda s: s.peak_regenerated_power),
+        row("regenerated energy", "J", lambda s: s.regenerated_energy),
+        *(row(f"margin, {name.replace('_', ' ')}", "—", lambda s, name=name: s.margins[name], 3)
+          for name in ("rms_torque", "peak_torque", "rms_speed", "peak_speed")),
+    ]
+
+
 def sizing_rows(sizing):
     """The sizing, one row per quantity, a cell per leg, in the units a
     designer reads (mm, MPa, L/min, kW).
