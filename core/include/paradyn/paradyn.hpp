@@ -1,5 +1,5 @@
 // paradyn: kinematics and dynamics of parallel robots with a passive chain
-// and UPS or PUS legs, after Zhang & Staicu. Include this one header.
+// and UPS, PUS or RUS legs, after Zhang & Staicu. Include this one header.
 #pragma once
 
 #include "paradyn/algorithms.hpp"
