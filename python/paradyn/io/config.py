@@ -295,15 +295,26 @@ def _size(dotted, value):
     return checked_number(dotted, value)
 
 
+def _leg_tables(legs, table, empty):
+    """(key, values) of the robot-wide `table` (as `empty`: nothing of its own)
+    and of each leg's own inline table of that name, for the checks of both."""
+    return [(table, empty), *((f"leg.{leg.name}.{table}", getattr(leg, table)) for leg in legs)]
+
+
+def _refuse_leg_tables(legs, table, empty, what):
+    """A leg's own `table` is an error without the robot-wide one (`what`)."""
+    for key, own in _leg_tables(legs, table, empty)[1:]:
+        if own != empty:
+            raise InvalidValue(f"{key}: set without {what}")
+
+
 def _actuator(document, mechanism):
     """The ``[actuator]`` table, or None; checked with the legs' own
     ``actuator`` tables (`mechanism`'s, None for the paper's robot)."""
     legs = mechanism.legs if mechanism is not None else ()
     if "actuator" not in document:
-        for leg in legs:
-            if leg.actuator != LegActuator():
-                raise InvalidValue(f"leg.{leg.name}.actuator: set without an [actuator] table (the supply pressure "
-                               "and the dead volumes)")
+        _refuse_leg_tables(legs, "actuator", LegActuator(), "an [actuator] table (the supply pressure and the dead "
+                                                             "volumes)")
         return None
     keys = schema.keys_in(schema.ACTUATOR, "actuator")
     actuator = Actuator(**_table_values("actuator", checked_table("actuator", document["actuator"]), keys))
@@ -313,7 +324,7 @@ def _actuator(document, mechanism):
     if actuator.valve_pressure is not None and not actuator.valve_pressure < supply - back:
         raise InvalidValue(f"actuator.valve_pressure: must be below supply_pressure - return_pressure "
                        f"({supply - back!r}), got {actuator.valve_pressure!r}")
-    for prefix, own in [("actuator", LegActuator()), *((f"leg.{leg.name}.actuator", leg.actuator) for leg in legs)]:
+    for prefix, own in _leg_tables(legs, "actuator", LegActuator()):
         leg = actuator.for_leg(own)
         bore, rod = leg.bore, leg.rod
         if SIZE_IT in (bore, rod) or rod < bore:
@@ -331,14 +342,11 @@ def _drive(document, mechanism):
     efficiency at most 1 and its rated speed at most its largest."""
     legs = mechanism.legs if mechanism is not None else ()
     if "drive" not in document:
-        for leg in legs:
-            if leg.drive != LegDrive():
-                raise InvalidValue(f"leg.{leg.name}.drive: set without a [drive] table (the motor's torques and "
-                                   "speed)")
+        _refuse_leg_tables(legs, "drive", LegDrive(), "a [drive] table (the motor's torques and speed)")
         return None
     drive = Drive(**_table_values("drive", checked_table("drive", document["drive"]),
                                   schema.keys_in(schema.DRIVE, "drive")))
-    for prefix, own in [("drive", LegDrive()), *((f"leg.{leg.name}.drive", leg.drive) for leg in legs)]:
+    for prefix, own in _leg_tables(legs, "drive", LegDrive()):
         resolved = drive.for_leg(own)
         where = prefix if own.efficiency is not None else "drive"
         if resolved.efficiency > 1.0:

@@ -85,24 +85,25 @@ def _cell(value):
     return repr(float(value)) if not isinstance(value, str) else value
 
 
+def _write_legs(path, columns, legs):
+    """One row per leg of `legs`, the values `columns` (name -> (unit, meaning, get)) get, atomically."""
+    with atomic_write(path, "w", encoding="utf-8", newline="") as file:
+        writer = csv.writer(file, lineterminator="\n")
+        writer.writerow(columns)
+        for leg in legs:
+            writer.writerow(_cell(get(leg)) for _, _, get in columns.values())
+
+
 def write_sizing_csv(path, sizing):
     """Write one row per leg of a :class:`paradyn.sizing.Sizing`, atomically
     (columns :data:`SIZING_COLUMNS`)."""
-    with atomic_write(path, "w", encoding="utf-8", newline="") as file:
-        writer = csv.writer(file, lineterminator="\n")
-        writer.writerow(SIZING_COLUMNS)
-        for leg in sizing.legs:
-            writer.writerow(_cell(get(leg)) for _, _, get in SIZING_COLUMNS.values())
+    _write_legs(path, SIZING_COLUMNS, sizing.legs)
 
 
 def write_drive_csv(path, drives):
     """Write one row per leg of :func:`paradyn.drive_sizing.size_drives`'s list,
     atomically (columns :data:`DRIVE_COLUMNS`)."""
-    with atomic_write(path, "w", encoding="utf-8", newline="") as file:
-        writer = csv.writer(file, lineterminator="\n")
-        writer.writerow(DRIVE_COLUMNS)
-        for leg in drives:
-            writer.writerow(_cell(get(leg)) for _, _, get in DRIVE_COLUMNS.values())
+    _write_legs(path, DRIVE_COLUMNS, drives)
 
 
 def write_frequencies_csv(path, runs, coordinates, legs):
