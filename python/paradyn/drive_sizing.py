@@ -27,7 +27,7 @@ import numpy as np
 
 from .drive import SIZE_IT, LegDrive
 from .errors import ConfigError
-from .sizing import time_mean
+from .sizing import time_integral, time_mean
 
 TRANSMISSION = {"revolute": ("ratio", "a gearbox"), "prismatic": ("lead", "a screw")}
 """The key that sets a leg's transmission, by the joint its actuator drives:
@@ -97,10 +97,15 @@ class DriveSizing:
                      for name, margin in self.margins.items() if margin < 0.0)
 
 
+def load_torque(force, rate, efficiency):
+    """``N`` times the load's share of ``τ_m``: ``f / η`` while the motor
+    drives the load, ``f η`` while the load drives it (module docstring)."""
+    return np.where(force * rate >= 0.0, force / efficiency, force * efficiency)
+
+
 def motor_torque(ratio, efficiency, rotor_inertia, force, rate, accel):
     """``τ_m`` (module docstring) of per-sample arrays."""
-    load = np.where(force * rate >= 0.0, force / efficiency, force * efficiency) / ratio
-    return load + rotor_inertia * ratio * accel
+    return load_torque(force, rate, efficiency) / ratio + rotor_inertia * ratio * accel
 
 
 def size_drives(robot, drive, runs, own=None) -> list[DriveSizing]:
@@ -154,18 +159,13 @@ def size_drives(robot, drive, runs, own=None) -> list[DriveSizing]:
             rms_speed=math.sqrt(time_mean(runs, [w * w for w in speed])),
             peak_power=float(max(max(p.max(), 0.0) for p in power)),
             peak_regenerated_power=float(max(-g.min() for g in given)),
-            regenerated_energy=-_time_integral(runs, given)))
+            regenerated_energy=-time_integral(runs, given)))
     return out
-
-
-def _time_integral(runs, values):
-    """The integral over the motions' time of per-sample `values` (trapezoidal rule)."""
-    return sum(float(np.sum((v[1:] + v[:-1]) * np.diff(r["t"]))) / 2 for r, v in zip(runs, values))
 
 
 def _least_rms_ratio(runs, force, rate, accel, efficiency, inertia, max_speed):
     """``N`` of least RMS motor torque, at most ``max_speed / max |λ̇|`` (module docstring)."""
-    load = [np.where(f * v >= 0.0, f / efficiency, f * efficiency) for f, v in zip(force, rate)]
+    load = [load_torque(f, v, efficiency) for f, v in zip(force, rate)]
     rotor = [inertia * a for a in accel]
     a, c = time_mean(runs, [x * x for x in load]), time_mean(runs, [x * x for x in rotor])
     best = (a / c) ** 0.25 if c > 0.0 else math.inf

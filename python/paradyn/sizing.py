@@ -340,12 +340,18 @@ def _net(mean, peak):
     return 0.0 if abs(mean) <= ROUND_OFF * float(peak) else mean
 
 
+def time_integral(runs, values):
+    """The integral over the motions' time of per-sample `values` (one array
+    per run), by the trapezoidal rule."""
+    return sum(float(np.sum((v[1:] + v[:-1]) * np.diff(r["t"]))) / 2 for r, v in zip(runs, values))
+
+
 def time_mean(runs, values):
     """The mean over the motions' total time of per-sample `values` (one
     array per run), by the trapezoidal rule; the plain mean if no time passes."""
     total = sum(float(r["t"][-1] - r["t"][0]) for r in runs)
     if total > 0:
-        return sum(float(np.sum((v[1:] + v[:-1]) * np.diff(r["t"]))) / 2 for r, v in zip(runs, values)) / total
+        return time_integral(runs, values) / total
     return float(np.mean(np.concatenate(values)))
 
 
