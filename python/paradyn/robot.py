@@ -56,9 +56,8 @@ METHODS = _core.METHODS
 
 
 ACTUATOR_UNITS = {
-    "prismatic": {"stroke": "m", "stroke_rate": "m/s", "stroke_accel": "m/s²", "force": "N", "friction": "N"},
-    "revolute": {"stroke": "rad", "stroke_rate": "rad/s", "stroke_accel": "rad/s²", "force": "N m",
-                 "friction": "N m"},
+    "prismatic": {"stroke": "m", "stroke_rate": "m/s", "stroke_accel": "m/s²", "force": "N"},
+    "revolute": {"stroke": "rad", "stroke_rate": "rad/s", "stroke_accel": "rad/s²", "force": "N m"},
 }
 """The units of an actuator's outputs by the joint it drives: a slide's
 stroke (m) and force (N), a motor's crank angle (rad) and torque (N m)."""
@@ -164,8 +163,8 @@ class Robot:
         model = self._model
         self._coordinates = tuple(model.coordinate_names)
         self._legs = tuple(model.leg_names)
-        self._actuator_joints = tuple(leg_bodies[actuated][1] for leg_bodies, actuated in
-                                      ((model.leg(i).bodies, model.leg(i).actuated) for i in range(len(self._legs))))
+        legs = [model.leg(i) for i in range(len(self._legs))]
+        self._actuator_joints = tuple(leg.bodies[leg.actuated][1] for leg in legs)  # (body, joint type, joint)
         self._home = np.array(model.home)
         self._home.setflags(write=False)
 

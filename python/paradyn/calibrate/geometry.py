@@ -90,7 +90,6 @@ def _rus_parameters(leg, own):
 
 def _rus_pin(leg, own):
     leg.axis = np.asarray(own.motor_axis, dtype=np.float64)  # the crank's com is a point already (mechanism_with)
-    leg.crank_tip = np.asarray(own.crank_tip, dtype=np.float64)
     leg.rod_length = float(own.rod_length)
 
 
