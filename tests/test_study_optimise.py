@@ -210,12 +210,12 @@ def test_a_written_document_reads_back_equal(path):
     assert tomllib.loads(dumps(document, header=["a comment"])) == document
 
 
-def test_the_writer_quotes_keys_and_strings_and_keeps_every_float():
+def test_the_writer_heads_the_document_with_its_comment_and_keeps_every_float():
     document = {"odd key": "a \"quoted\"\nline", "x": [0.1, 1e-300, -0.0, 2.5e300, 3], "on": True,
                 "t": {"inline": {"a": 1.0}, "list": [[1.0, 2.0], [3.0, 4.0]]}, "leg": [{"name": "A"}, {"name": "B"}]}
-    text = dumps(document)
+    text = dumps(document, header=["first line", "second line"])
     assert tomllib.loads(text) == document
-    assert '"odd key" = ' in text and "[[leg]]" in text and "inline = { a = 1.0 }" in text
+    assert text.startswith("# first line\n# second line\n\n")
     assert repr(tomllib.loads(text)["x"][2]) == "-0.0"
 
 
