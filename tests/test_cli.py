@@ -322,3 +322,27 @@ def test_the_pydoc_command_of_the_help_lists_every_key():
 def test_version(capsys):
     code, out, _ = run(capsys, "--version")
     assert (code, out) == (0, f"paradyn {paradyn.__version__}\n")
+
+
+@pytest.mark.parametrize("quiet", [False, True])
+def test_the_progress_bar_counts_every_sample_once(tmp_path, monkeypatch, quiet):
+    import paradyn.runner
+
+    bars = []
+
+    class Bar:
+        def __init__(self, total, unit, enabled):
+            self.n, self.total, self.unit, self.enabled, self.closed = 0, total, unit, enabled, False
+            bars.append(self)
+
+        def update(self, n):
+            self.n += n
+
+        def close(self):
+            self.closed = True
+
+    monkeypatch.setattr(paradyn.runner, "progress_bar", Bar)
+    assert main(["run", "--out", str(tmp_path / "out")] + ["--quiet"] * quiet) == 0
+    samples = len(read_results_csv(tmp_path / "out" / "results.csv")["t"])
+    assert [(bar.n, bar.total, bar.unit, bar.enabled, bar.closed) for bar in bars] == [
+        (samples, samples, "samples", not quiet, True)]

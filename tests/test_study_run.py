@@ -4,12 +4,16 @@ that fails is a row with its reason; a worker killed mid-study and a study
 killed mid-way lose no finished design; the Parquet rows, the progress bar
 and the dashboard address."""
 
+import fcntl
 import json
 import os
 import pty
+import re
 import signal
+import struct
 import subprocess
 import sys
+import termios
 import time
 
 import numpy as np
@@ -17,6 +21,7 @@ import pyarrow.parquet as pq
 import pytest
 
 import paradyn
+import paradyn.progress
 from paradyn.cli import main
 from paradyn.runner import MotionSource
 from paradyn.study.designs import sample_designs
@@ -87,6 +92,30 @@ def test_a_study_gives_the_same_bits_on_any_cluster(tmp_path, failing, how, requ
     assert_same_bits(read_rows(out, study), expected)
     printed = capsys.readouterr().out
     assert "16 designs, 5 measured (3 feasible), 11 failed (8 invalid, 1 unreachable, 2 singular)" in printed
+
+
+def test_the_progress_bar_counts_every_design_and_the_failed_ones(tmp_path, failing, monkeypatch):
+    study, _ = failing
+    bars = []
+
+    class Bar:
+        def __init__(self, total, unit, enabled, done=0):
+            self.n, self.total, self.unit, self.postfix = done, total, unit, ""
+            bars.append(self)
+
+        def update(self, n):
+            self.n += n
+
+        def set_postfix_str(self, text, refresh=True):
+            self.postfix = text
+
+        def close(self):
+            pass
+
+    monkeypatch.setattr(paradyn.progress, "progress_bar", Bar)
+    assert main(["study", str(study.label), "--out", str(tmp_path / "out"), "--quiet", "--workers", "1",
+                 "--batch", "3"]) == 0
+    assert [(bar.n, bar.total, bar.unit, bar.postfix) for bar in bars] == [(16, 16, "designs", "11 failed")]
 
 
 def test_a_failed_design_is_a_row_with_its_reason_as_the_model_gives_it(failing):
@@ -280,6 +309,7 @@ def test_on_one_worker_the_same_bits_and_on_a_terminal_the_dashboard_and_a_progr
     study, expected = failing
     out = tmp_path / "out"
     controller, terminal = pty.openpty()
+    fcntl.ioctl(terminal, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 100, 0, 0))  # a terminal's 100 columns
     process = subprocess.Popen([sys.executable, "-m", "paradyn", "study", str(study.label), "--out", str(out),
                                 "--workers", "1", "--batch", "1"], env=environment(), stdout=subprocess.PIPE,
                                stderr=terminal, text=True)
@@ -299,5 +329,5 @@ def test_on_one_worker_the_same_bits_and_on_a_terminal_the_dashboard_and_a_progr
     assert_same_bits(read_rows(out, study), expected)
     text = screen.decode()
     assert "paradyn: Dask dashboard http://" in text
-    assert "\r[" in text and "16/16 designs, 11 failed" in text
+    assert re.search(r"\r.*\| \d+/16 designs", text)
     assert "16 designs, 5 measured (3 feasible)" in stdout and "on 1 worker in" in stdout

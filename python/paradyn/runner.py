@@ -11,8 +11,6 @@ from __future__ import annotations
 
 import math
 import shutil
-import sys
-import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -21,6 +19,7 @@ from .errors import ParadynError
 from .io.motion_csv import read_motion_csv
 from .io.results_csv import reaction_keys, run_files
 from .limits import LimitMonitor, Limits
+from .progress import progress_bar
 from .motion import Cosine, Motion, resample
 from .robot import Results
 
@@ -100,29 +99,6 @@ class RunSummary:
     files: list = field(default_factory=list)
 
 
-class _Progress:
-    """A one-line progress bar on a terminal; silent otherwise."""
-
-    def __init__(self, total, enabled):
-        self._total = total
-        self._enabled = enabled and sys.stderr.isatty()
-        self._last = 0.0
-
-    def update(self, done):
-        now = time.monotonic()
-        if not self._enabled or (now - self._last < 0.2 and done < self._total):
-            return
-        self._last = now
-        filled = int(30 * done / self._total)
-        sys.stderr.write(f"\r[{'#' * filled}{'.' * (30 - filled)}] {done}/{self._total} samples")
-        sys.stderr.flush()
-
-    def close(self):
-        if self._enabled:
-            sys.stderr.write("\r" + " " * 60 + "\r")
-            sys.stderr.flush()
-
-
 def run_to_folder(robot, source: MotionSource, out, *, limits: Limits = Limits(), reactions=False,
                   progress=False, threads=None) -> RunSummary:
     """Evaluate every sample of `source` and write ``results.csv`` (and, with
@@ -151,7 +127,7 @@ def run_to_folder(robot, source: MotionSource, out, *, limits: Limits = Limits()
     stride = max(1, math.ceil(source.samples / PLOT_SAMPLES))
     summary = RunSummary(samples=source.samples)
     plotted = []
-    bar = _Progress(source.samples, progress)
+    bar = progress_bar(source.samples, "samples", progress)
 
     created = not out.exists()
     try:
@@ -167,7 +143,7 @@ def run_to_folder(robot, source: MotionSource, out, *, limits: Limits = Limits()
                 _update_peaks(summary.peaks, res, folded)
                 first = (-offset) % stride  # keep samples whose index is a multiple of stride
                 plotted.append({key: value[first::stride].copy() for key, value in res.items()})  # not views: free the chunk
-                bar.update(offset + len(motion.t))
+                bar.update(len(motion.t))
                 summary.t_range = (summary.t_range[0] if offset else motion.t[0], motion.t[-1])
         summary.files = [out / "results.csv"] + ([out / "reactions.csv"] if reactions else [])
     except BaseException:

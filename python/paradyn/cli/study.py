@@ -125,6 +125,7 @@ def _run(args, study, plan, store, earlier):
     """Evaluate the designs not in `earlier` on the cluster, writing each batch to `store`."""
     from ..study import cluster
     from ..study.designs import batch_size, sample_designs
+    from ..progress import progress_bar
     from ..study.optimise import most_designs, optimise
 
     interactive = not args.quiet and sys.stderr.isatty()
@@ -135,7 +136,7 @@ def _run(args, study, plan, store, earlier):
             print(f"paradyn: Dask dashboard {client.dashboard_link}", file=sys.stderr)
         written(store.create)
         if study.optimise is not None:
-            progress = cluster.Progress(most_designs(study), interactive, done=len(earlier.get("design", ())))
+            progress = progress_bar(most_designs(study), "designs", interactive, done=len(earlier.get("design", ())))
             try:
                 result = written(lambda: optimise(study, client, plan, store, args.batch, earlier, progress))
             finally:
@@ -144,7 +145,7 @@ def _run(args, study, plan, store, earlier):
         else:
             values = sample_designs(study)
             designs = _left(values, earlier)
-            progress = cluster.Progress(len(values), interactive, done=len(values) - len(designs))
+            progress = progress_bar(len(values), "designs", interactive, done=len(values) - len(designs))
             size = args.batch or batch_size(len(designs), cluster.threads_of(client))
             try:
                 written(lambda: cluster.run_batches(client, plan, designs, values[designs], size, store, progress))

@@ -13,11 +13,8 @@ from __future__ import annotations
 import contextlib
 import importlib
 import logging
-import math
 import os
 import socket
-import sys
-import time
 import warnings
 
 import numpy as np
@@ -88,7 +85,8 @@ def run_batches(client, plan, designs, values, size, store, progress=None, keep=
     values : ndarray, shape (N, parameters)
     size : int
     store : paradyn.study.store.Store
-    progress : Progress, optional
+    progress : tqdm, optional
+        The bar of :func:`paradyn.progress.progress_bar`.
     keep : bool
         Return the rows evaluated (for the optimiser's population).
 
@@ -101,6 +99,7 @@ def run_batches(client, plan, designs, values, size, store, progress=None, keep=
     window = 2 * threads_of(client) + 2
     running = as_completed()
     kept = []
+    failed = 0
 
     def submit():
         start = next(starts, None)
@@ -118,42 +117,11 @@ def run_batches(client, plan, designs, values, size, store, progress=None, keep=
             if keep:
                 kept.append(columns)
             if progress is not None:
-                progress.update(len(columns["design"]), int(np.count_nonzero(columns["status"] != "ok")))
+                failed += int(np.count_nonzero(columns["status"] != "ok"))
+                progress.set_postfix_str(f"{failed} failed", refresh=False)
+                progress.update(len(columns["design"]))
             submit()
     except BaseException:
         client.cancel(list(running.futures))
         raise
     return kept
-
-
-class Progress:
-    """A one-line progress bar of designs on a terminal; silent otherwise."""
-
-    def __init__(self, total, enabled, done=0):
-        self._total = total
-        self._done = done
-        self._failed = 0
-        self._enabled = enabled and sys.stderr.isatty()
-        self._start = time.monotonic()
-        self._counted = 0  # designs done by this run, for its rate
-        self._last = 0.0
-
-    def update(self, designs, failed):
-        self._done += designs
-        self._counted += designs
-        self._failed += failed
-        now = time.monotonic()
-        if not self._enabled or (now - self._last < 0.2 and self._done < self._total):
-            return
-        self._last = now
-        rate = self._counted / max(now - self._start, 1e-9)
-        left = (self._total - self._done) / rate if rate > 0 else math.inf
-        filled = int(30 * min(self._done, self._total) / max(self._total, 1))
-        sys.stderr.write(f"\r[{'#' * filled}{'.' * (30 - filled)}] {self._done}/{self._total} designs, "
-                         f"{self._failed} failed, {rate:.0f}/s, {left:.0f} s left ")
-        sys.stderr.flush()
-
-    def close(self):
-        if self._enabled:
-            sys.stderr.write("\r" + " " * 90 + "\r")
-            sys.stderr.flush()

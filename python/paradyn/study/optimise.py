@@ -67,7 +67,7 @@ def optimise(study, client, plan, store, batch, earlier, progress=None):
     earlier : dict
         The rows a killed run wrote (:meth:`~paradyn.study.store.Store.read`):
         taken instead of evaluating them again.
-    progress : paradyn.study.cluster.Progress, optional
+    progress : tqdm, optional
 
     Returns
     -------
