@@ -16,6 +16,7 @@ import paradyn
 from paradyn import schema
 from paradyn.cli import main
 from paradyn.io.results_csv import read_results_csv
+from presets import EXAMPLES, WITH_PAPER
 
 HEADER_PREFIX = (
     "t,z,alpha1,alpha2,z_dot,alpha1_dot,alpha2_dot,z_ddot,alpha1_ddot,alpha2_ddot,lambda_D,"
@@ -346,3 +347,11 @@ def test_the_progress_bar_counts_every_sample_once(tmp_path, monkeypatch, quiet)
     samples = len(read_results_csv(tmp_path / "out" / "results.csv")["t"])
     assert [(bar.n, bar.total, bar.unit, bar.enabled, bar.closed) for bar in bars] == [
         (samples, samples, "samples", not quiet, True)]
+
+
+@pytest.mark.parametrize("name", WITH_PAPER)
+def test_what_a_run_prints_fits_a_terminal(tmp_path, capsys, name):
+    assert main(["run", str(EXAMPLES / f"{name}.toml"), "--out", str(tmp_path / "out"), "--reactions"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].startswith(f"paradyn: {EXAMPLES / name}.toml") and lines[-1].startswith("wrote ")
+    assert max(len(line) for line in lines[1:-1]) <= 100  # the config's and the files' paths aside

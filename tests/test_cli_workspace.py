@@ -39,20 +39,21 @@ DESIGN_LIMITS = ("[limits]\nstroke_min = -0.75\nstroke_max = 0.75\nhooke_angle_m
 def test_fk_lists_every_assembly_mode(capsys, tmp_path):
     code, out, err = run(capsys, "fk", 0.05, 0, -0.02)
     assert code == 0 and err == ""
-    assert "8 reachable within the joint limits" in out.splitlines()[1]  # none set: none checked
+    assert "8 reachable within the joint limits" in out.splitlines()[2]  # none set: none checked
     config = tmp_path / "robot.toml"
     config.write_text(DESIGN_LIMITS)
     code, out, err = run(capsys, "fk", 0.05, 0, -0.02, config)
     assert code == 0 and err == ""
     lines = out.splitlines()
     assert lines[0] == f"paradyn fk: {config}: strokes A, B, C = 0.05, 0, -0.02 m"
+    assert max(len(line) for line in lines[1:]) <= 100  # a terminal's width
     assert lines[1].startswith("8 assembly modes (complete: every solution, each proven unique")
-    assert "1 reachable within the joint limits" in lines[1]
-    assert lines[2].split() == ["mode", "z", "(m)", "alpha1", "(rad)", "alpha2", "(rad)", "alpha1", "(deg)",
-                                "alpha2", "(deg)", "reachable", "certified", "measure"]
-    first = lines[3].split()
+    assert "1 reachable within the joint limits" in lines[2]
+    assert lines[3].split() == ["mode", "z", "(m)", "alpha1", "(rad)", "alpha2", "(rad)", "alpha1", "(deg)",
+                                "alpha2", "(deg)", "reachable", "proven", "measure"]
+    first = lines[4].split()
     assert first[:4] == ["1", "0.762199", "0.064678", "-0.171094"] and first[6:8] == ["yes", "yes"]
-    assert_each_unreachable_mode_says_why(lines[3:11], lines[11:], paradyn.Robot(), DESIGN_LIMITS)
+    assert_each_unreachable_mode_says_why(lines[4:12], lines[12:], paradyn.Robot(), DESIGN_LIMITS)
 
 
 def assert_each_unreachable_mode_says_why(table, reasons, robot, limits_text):
@@ -62,6 +63,7 @@ def assert_each_unreachable_mode_says_why(table, reasons, robot, limits_text):
     unreachable = [row.split()[0] for row in table if row.split()[-3] == "no"]
     assert unreachable and [line.split()[1] for line in reasons if line.startswith("mode")] == unreachable
     k = len(robot.coordinates)
+    reasons = "\n".join(reasons).replace("\n    ", " ").splitlines()  # a wrapped reason on one line
     for line in reasons:
         if line.startswith("mode"):
             mode = int(line.split()[1])
@@ -116,12 +118,13 @@ def test_fk_proves_the_modes_of_any_member_with_three_coordinates(capsys):
     code, out, err = run(capsys, "fk", 0.3, 0.25, 0.28, EXAMPLES / "tricept.toml")
     assert code == 0 and err == ""
     lines = out.splitlines()
-    assert lines[1].startswith("8 assembly modes (complete: every solution, each proven unique; "
-                               "tube real, rx, ry in (-180, 180] deg), 1 reachable within the joint limits")
-    assert lines[2].split() == ["mode", "rx", "(rad)", "ry", "(rad)", "tube", "(m)", "rx", "(deg)", "ry", "(deg)",
-                                "reachable", "certified", "measure"]
-    assert lines[3].split()[:4] == ["1", "0.035571", "0.048183", "0.995864"] and lines[3].split()[6:8] == ["yes", "yes"]
-    assert all(line.startswith(("mode ", "  limits.", "  singular")) for line in lines[11:])
+    assert f"{lines[1]} {lines[2].strip()}" == (
+        "8 assembly modes (complete: every solution, each proven unique; "
+        "tube real, rx, ry in (-180, 180] deg), 1 reachable within the joint limits:")
+    assert lines[3].split() == ["mode", "rx", "(rad)", "ry", "(rad)", "tube", "(m)", "rx", "(deg)", "ry", "(deg)",
+                                "reachable", "proven", "measure"]
+    assert lines[4].split()[:4] == ["1", "0.035571", "0.048183", "0.995864"] and lines[4].split()[6:8] == ["yes", "yes"]
+    assert all(line.startswith(("mode ", "  limits.", "    ", "  singular")) for line in lines[12:])
 
 
 def test_fk_searches_the_modes_of_a_six_coordinate_member(capsys):
@@ -130,12 +133,16 @@ def test_fk_searches_the_modes_of_a_six_coordinate_member(capsys):
     assert code == 0 and err == ""
     lines = out.splitlines()
     assert lines[0] == f"paradyn fk: {config}: strokes A, B, C, D, E, F = 0.2, 0.2, 0.2, 0.2, 0.2, 0.2 m"
-    assert lines[1].startswith("8 assembly modes (found by Newton from 500 starts, ")
-    assert "a search: more modes may exist; x, y, z real, yaw, pitch, roll in (-180, 180] deg)" in lines[1]
-    assert lines[1].endswith("1 reachable within the joint limits:")
-    assert lines[2].split()[-3:] == ["reachable", "hits", "measure"]
-    first = lines[3].split()
-    assert first[3] == "0.999647" and first[10] == "yes" and int(first[11]) > 0
+    assert max(len(line) for line in lines[1:]) <= 100  # a terminal's width
+    header = next(i for i, line in enumerate(lines) if line.startswith("mode "))
+    sentence = " ".join(line.strip() for line in lines[1:header])
+    assert sentence.startswith("8 assembly modes (found by Newton from 500 starts, ")
+    assert "a search: more modes may exist; x, y, z real, yaw, pitch, roll in (-180, 180] deg)" in sentence
+    assert sentence.endswith("1 reachable within the joint limits:")
+    assert lines[header].split() == ["mode", "x", "(m)", "y", "(m)", "z", "(m)", "yaw", "(deg)", "pitch", "(deg)",
+                                     "roll", "(deg)", "reachable", "hits", "measure"]  # degrees only: 100 columns
+    first = lines[header + 1].split()
+    assert first[3] == "0.999647" and first[7] == "yes" and int(first[8]) > 0
     code, out, _ = run(capsys, "fk", *[0.2] * 6, config, "--from", 0, 0, 1, 0, 0, 0)
     assert code == 0 and "Newton from (0, 0, 1, 0, 0, 0): converged" in out
 
@@ -184,7 +191,8 @@ def test_workspace_writes_the_csv_and_plots(workspace_run):
 
 def test_workspace_prints_the_summary(workspace_run):
     _, out, out_dir = workspace_run
-    lines = out.splitlines()
+    assert max(len(line) for line in out.splitlines()[1:-1]) <= 100  # a terminal's width
+    lines = out.replace("\n  ", " ").splitlines()  # each wrapped sentence on one line
     assert lines[0].startswith("paradyn workspace: ") and lines[0].endswith("robot.toml")
     assert lines[1].startswith("grid: z 0 .. 2.049 m (11 values), alpha1, alpha2 -90 .. 90 deg (13 values each)")
     assert lines[2] == ("limits: stroke -0.75 .. 0.75 m, Hooke angle <= 45 deg, ball angle <= 90 deg, "
@@ -303,6 +311,7 @@ def test_workspace_option_errors_write_nothing(capsys, tmp_path, config, extra, 
 def test_fk_says_which_strokes_are_past_the_limits(capsys):
     code, out, err = run(capsys, "fk", 2, 0.1, 0.1, 0.1, 0.1, -0.1, EXAMPLES / "gough_stewart.toml")
     assert code == 0 and err == ""
-    assert out.splitlines()[1] == ("no mode is reachable: stroke_A = 2 m above limits.stroke_max = 0.4 m, "
-                                   "stroke_F = -0.1 m below limits.stroke_min = 0 m")
+    first, second = out.splitlines()[1:3]
+    assert f"{first} {second.strip()}" == ("no mode is reachable: stroke_A = 2 m above limits.stroke_max = 0.4 m, "
+                                           "stroke_F = -0.1 m below limits.stroke_min = 0 m")
     assert not any(line.startswith("mode ") and "not reachable" in line for line in out.splitlines())

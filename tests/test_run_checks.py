@@ -182,7 +182,7 @@ def test_a_reaction_zero_by_construction_is_a_sentence_not_rows_of_zeros(tmp_pat
     lines = out.splitlines()
     assert not any(line.startswith("peak |chain joint") for line in lines)
     assert ("zero along the motion (below 1e-09 of the peak force, round-off): chain joint force (x, y, z, yaw, "
-            "pitch, roll); chain joint moment (x, y, z, yaw, pitch, roll)") in lines
+            "pitch, roll); chain joint moment (x, y, z, yaw, pitch, roll)") in out.replace("\n  ", " ").splitlines()
     hooke = next(line for line in lines if line.startswith("peak |Hooke joint moment|")).split()[4:-2]
     robot = paradyn.Robot.from_config(config)
     peaks = np.abs(read_results_csv(tmp_path / "reactions.csv")["hooke_moment_A_x"])  # small, not zero

@@ -117,7 +117,7 @@ def test_the_limits_a_pose_breaks_are_listed():
         stroke = robot.evaluate_one(q, np.zeros(6), np.zeros(6)).stroke
         assert np.all(stroke > limits.stroke_max)
         worst = robot.legs[int(np.argmax(stroke))]
-        assert (f"limits.stroke_max = {limits.stroke_max:g} m exceeded by legs {', '.join(robot.legs)}: stroke up to "
+        assert (f"limits.stroke_max = {limits.stroke_max:g} m exceeded by every leg: stroke up to "
                 f"{stroke.max():.6g} m (leg {worst})") in shown.state
         shown.set_pose(robot.home)
         assert "within every limit the config sets" in shown.state

@@ -180,7 +180,7 @@ def broken_limits(limits: Limits, legs, results) -> list[str]:
     """One line per limit `results` break (evaluated with ``limits=limits``),
     the legs that break it and the worst value: ``limits.stroke_max = 0.4 m
     exceeded by leg B: stroke 0.41 m``, ``... by legs A, B: stroke up to 0.45
-    m (leg B)``."""
+    m (leg B)``, ``... by every leg: ...``."""
     worst = {}  # limit -> [(value, leg name)], in the report's order
     for limit, leg, _, _, _, _, value in results.limit_report.records():
         worst.setdefault(limit, []).append((value, _limit_leg(limit, legs, leg)))
@@ -195,8 +195,8 @@ def broken_limits(limits: Limits, legs, results) -> list[str]:
             lines.append(f"{head} by leg {leg}: {what} {value:.6g} {unit}")
         else:
             extreme = "down to" if side == "below" else "up to"
-            lines.append(f"{head} by legs {', '.join(name for _, name in breaks)}: {what} {extreme} {value:.6g} "
-                         f"{unit} (leg {leg})")
+            by = "every leg" if len(breaks) == len(legs) else f"legs {', '.join(name for _, name in breaks)}"
+            lines.append(f"{head} by {by}: {what} {extreme} {value:.6g} {unit} (leg {leg})")
     return lines
 
 

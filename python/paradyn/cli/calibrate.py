@@ -10,8 +10,8 @@ from ..io.atomic import atomic_write
 from ..io.calibration_csv import write_accuracy, write_calibration_parameters, write_residuals
 from ..io.config_writer import config_document
 from ..io.toml_writer import dumps
-from .common import FORMATTER, add_config_argument, finite_number, load, make_folder, output_folder, positive_number, \
-    written
+from .common import (FORMATTER, add_config_argument, finite_number, load, make_folder, output_folder,
+                     positive_number, say, written)
 
 DEFAULT_OUT = "paradyn-calibrated"
 LOSSES = ("linear", "soft_l1", "huber", "cauchy", "arctan")
@@ -116,10 +116,10 @@ def calibrate_command(args) -> int:
     files = written(write)
     count = int(result.identified.sum())
     print(f"paradyn calibrate: {what}, {args.measurements}: {len(measurements)} poses")
-    print(f"{count} geometric parameters calibrated of {len(result.identified)}; held (redundant with the frames "
-          f"or the others): {', '.join(held) or 'none'}")
-    print(f"RMS stroke residual: config {before * 1e6:.4g} µm, calibrated {after * 1e6:.4g} µm; the weighted "
-          f"residuals are {result.chi2 ** 0.5:.3g} times the noise given")
+    say(f"{count} geometric parameters calibrated of {len(result.identified)}; held (redundant with the frames "
+        f"or the others): {', '.join(held) or 'none'}")
+    say(f"RMS stroke residual: config {before * 1e6:.4g} µm, calibrated {after * 1e6:.4g} µm; the weighted "
+        f"residuals are {result.chi2 ** 0.5:.3g} times the noise given")
     if checked is not None:
         for line in checked.summary():
             print(f"{args.validation}: {line}")

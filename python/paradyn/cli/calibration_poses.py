@@ -6,8 +6,8 @@ from ..calibrate.measurements import write_pose_measurements
 from ..calibrate.poses import calibration_poses
 from ..identify.bounds import TILT_MAX
 from .calibrate import add_measurement_arguments, noise_of
-from .common import FORMATTER, add_config_argument, load, make_folder, output_file, positive_integer, positive_number, \
-    written
+from .common import (FORMATTER, add_config_argument, load, make_folder, output_file, positive_integer,
+                     positive_number, say, written)
 
 _DESCRIPTION = """\
 Choose --count poses of the robot of CONFIG to measure for calibration
@@ -62,7 +62,7 @@ def calibration_poses_command(args) -> int:
     worst = int(design.sigma.argmax())
     print(f"paradyn calibration-poses: {setup.what}: {args.count} poses determining {len(design.names)} "
           f"geometric parameters (measured: {'a target' if by_target else 'the pose'})")
-    print(f"observability index O1 (Borm and Menq) {design.index:.4g}; with the noise given the largest expected "
-          f"standard deviation is {design.names[worst]}'s, {design.sigma[worst]:.3g} {design.units[worst]}")
+    say(f"observability index O1 (Borm and Menq) {design.index:.4g}; with the noise given the largest expected "
+        f"standard deviation is {design.names[worst]}'s, {design.sigma[worst]:.3g} {design.units[worst]}")
     print(f"wrote {out}")
     return 0

@@ -5,6 +5,8 @@ cannot be written."""
 
 import argparse
 import pathlib
+import re
+import textwrap
 from dataclasses import dataclass
 
 from ..arrays import NON_NEGATIVE, POSITIVE, number_problem
@@ -193,6 +195,24 @@ def positive_integer(text):
     if value < 1:
         raise argparse.ArgumentTypeError(f"expected a positive integer, got {value}")
     return value
+
+
+TERMINAL_WIDTH = 100
+"""The width (characters) a command's printed tables and sentences keep within."""
+
+
+def wrapped(text, indent=""):
+    """`text` broken into lines of at most TERMINAL_WIDTH characters, the
+    first indented by `indent` and the rest by two more spaces; a short
+    group in parentheses ("(leg E)") stays on one line."""
+    kept = re.sub(r"\([^()]{1,12}\)", lambda group: group[0].replace(" ", "\0"), text)
+    return textwrap.fill(kept, TERMINAL_WIDTH, initial_indent=indent, subsequent_indent=indent + "  ",
+                         break_long_words=False, break_on_hyphens=False).replace("\0", " ")
+
+
+def say(text):
+    """Print `text` (a sentence, or several lines of them) wrapped to TERMINAL_WIDTH."""
+    print("\n".join(wrapped(line) if line else "" for line in str(text).splitlines()))
 
 
 def fixed(value, digits):

@@ -5,7 +5,7 @@ from ..identify import excitation
 from ..identify.bounds import TILT_MAX
 from ..io.motion_csv import write_motion_csv
 from .common import (FORMATTER, add_config_argument, load, make_folder, output_file, positive_integer, positive_number,
-                     written)
+                     say, written)
 
 DEFAULT_OUT = "excite.csv"
 
@@ -75,7 +75,7 @@ def excite_command(args) -> int:
     periods = round((design.motion.t[-1] - design.motion.t[0]) / design.period)
     print(f"paradyn excite: {setup.what}: {periods} period{'s' if periods > 1 else ''} of {design.period:g} s, "
           f"{args.harmonics} harmonics, {len(design.motion.t)} samples")
-    print(f"condition number of the scaled base regressor: {design.condition:.4g} "
-          f"({design.base.count} base parameters)")
+    say(f"condition number of the scaled base regressor: {design.condition:.4g} "
+        f"({design.base.count} base parameters)")
     print(f"wrote {out}, {plot}")
     return 0

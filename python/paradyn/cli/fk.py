@@ -9,7 +9,7 @@ from ..errors import ParadynError
 from ..assembly import ASSEMBLY_SEARCH_STARTS, assembly_modes
 from ..forward import forward_kinematics
 from ..robot import actuator_unit
-from .common import FORMATTER, finite_number, fixed, load, positive_integer
+from .common import FORMATTER, TERMINAL_WIDTH, finite_number, fixed, load, positive_integer, say, wrapped
 
 _FK_DESCRIPTION = f"""\
 Forward kinematics: the poses of the robot of CONFIG (default: the paper's
@@ -18,7 +18,8 @@ config's order; for the paper's robot STROKE_A STROKE_B STROKE_C, positive
 when a leg is longer than at home).
 
 Every assembly mode is listed by default, nearest to the home pose first,
-with its coordinates by name (m, rad, and revolute ones in deg), flagged
+with its coordinates by name (m and rad, revolute ones in deg too; in deg
+only where the table would pass 100 columns), flagged
 reachable or not (not singular, and within the joint limits of CONFIG's
 [limits]; a limit not set is not checked), with its singularity measure:
   - up to 3 coordinates (the paper's robot, a Tricept, a 3-PUS): all the
@@ -89,8 +90,8 @@ def run_fk(args) -> int:
                                f"got {len(start)}")
         solution = forward_kinematics(robot, strokes, start, check=False)
         print(heading)
-        print(f"Newton from ({', '.join(f'{x:g}' for x in start)}): {solution.outcome} in {solution.iterations} "
-              f"iterations, residual {_residual(solution.residual)}, singularity measure {solution.measure:.4g}")
+        say(f"Newton from ({', '.join(f'{x:g}' for x in start)}): {solution.outcome} in {solution.iterations} "
+            f"iterations, residual {_residual(solution.residual)}, singularity measure {solution.measure:.4g}")
         print(_pose_table(robot, [solution.q]))
         return 0
     modes = assembly_modes(robot, strokes, starts=args.starts,
@@ -98,14 +99,14 @@ def run_fk(args) -> int:
     print(heading)
     past = _past_stroke_limits(legs, strokes, limits, unit)
     if past:
-        print(f"no mode is reachable: {past}")
+        say(f"no mode is reachable: {past}")
     proven = modes.method == "interval"
     if proven and not modes.bounded:
-        print("not searched: the passive chain's prismatic axes can line up, so no bound on its coordinates follows")
+        say("not searched: the passive chain's prismatic axes can line up, so no bound on its coordinates follows")
         return 0
     if len(modes.q) == 0:
-        print("no assembly mode: the legs cannot reach a common platform pose at these strokes"
-              + ("" if proven else f" (none found from {modes.starts} Newton starts)"))
+        say("no assembly mode: the legs cannot reach a common platform pose at these strokes"
+            + ("" if proven else f" (none found from {modes.starts} Newton starts)"))
         return 0
     if not proven:
         extent = (f"found by Newton from {modes.starts} starts, {modes.converged} converged; "
@@ -118,14 +119,14 @@ def run_fk(args) -> int:
                   "may stand for two coincident ones")
     else:
         extent = "INCOMPLETE: the search stopped at its budget; more modes may exist"
-    print(f"{len(modes.q)} assembly modes ({extent}; {_domain(robot)}), "
-          f"{int(modes.reachable.sum())} reachable within the joint limits:")
+    say(f"{len(modes.q)} assembly modes ({extent}; {_domain(robot)}), "
+        f"{int(modes.reachable.sum())} reachable within the joint limits:")
     print(_pose_table(robot, modes.q, modes.reachable, modes.measure,
                       certified=modes.certified if proven else None, hits=None if proven else modes.hits))
     if not past:
         for k, reasons in enumerate(modes.why_not):
             if reasons:
-                print(f"mode {k + 1} not reachable:" + "".join(f"\n  {reason}" for reason in reasons))
+                print(f"mode {k + 1} not reachable:" + "".join(f"\n{wrapped(reason, '  ')}" for reason in reasons))
     return 0
 
 
@@ -154,22 +155,30 @@ def _domain(robot):
 
 
 def _pose_table(robot, q, reachable=None, measure=None, *, certified=None, hits=None):
-    """The poses as a table: each coordinate in its unit (and revolute ones in
-    degrees too), with the modes' flags (proven: certified; searched: the
-    starts that reached each) and singularity measure."""
+    """The poses as a table: each coordinate in its unit and revolute ones in
+    degrees too (in degrees only where both would not fit TERMINAL_WIDTH),
+    with the modes' flags (interval search: each proven unique; Newton's
+    search: the starts that reached each) and singularity measure."""
+    table = _table_text(robot, q, reachable, measure, certified, hits, radians=True)
+    if max(map(len, table.splitlines())) <= TERMINAL_WIDTH:
+        return table
+    return _table_text(robot, q, reachable, measure, certified, hits, radians=False)
+
+
+def _table_text(robot, q, reachable, measure, certified, hits, radians):
     revolute = [j for j, kind in enumerate(robot.joint_types) if kind == "revolute"]
+    columns = [j for j in range(len(robot.coordinates)) if radians or j not in revolute]
     rows = [["mode" if reachable is not None else "solution"]
-            + [f"{name} ({'rad' if kind == 'revolute' else 'm'})" for name, kind in zip(robot.coordinates,
-                                                                                       robot.joint_types)]
+            + [f"{robot.coordinates[j]} ({'rad' if j in revolute else 'm'})" for j in columns]
             + [f"{robot.coordinates[j]} (deg)" for j in revolute]]
     if reachable is not None:
-        rows[0] += ["reachable", "certified" if hits is None else "hits", "measure"]
+        rows[0] += ["reachable", "proven" if hits is None else "hits", "measure"]
     for k, pose in enumerate(q):
-        row = [str(k + 1)] + [fixed(x, 6) for x in pose] + [fixed(math.degrees(pose[j]), 3) for j in revolute]
+        row = ([str(k + 1)] + [fixed(pose[j], 6) for j in columns]
+               + [fixed(math.degrees(pose[j]), 3 if radians else 4) for j in revolute])
         if reachable is not None:
             row += ["yes" if reachable[k] else "no",
                     ("yes" if certified[k] else "no") if hits is None else str(hits[k]), f"{measure[k]:.3g}"]
         rows.append(row)
     widths = [max(len(row[j]) for row in rows) for j in range(len(rows[0]))]
     return "\n".join("  ".join(cell.rjust(w) for cell, w in zip(row, widths)) for row in rows)
-

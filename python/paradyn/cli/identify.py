@@ -9,7 +9,7 @@ from ..io.atomic import atomic_write
 from ..io.config_writer import config_document
 from ..io.parameters_csv import write_parameters_csv
 from ..io.toml_writer import dumps
-from .common import FORMATTER, add_config_argument, load, make_folder, output_folder, positive_number, written
+from .common import FORMATTER, add_config_argument, load, make_folder, output_folder, positive_number, say, written
 
 DEFAULT_OUT = "paradyn-identified"
 
@@ -86,8 +86,8 @@ def identify_command(args) -> int:
     files = written(write)
     base = result.base
     print(f"paradyn identify: {what}, {args.data}: {len(result.t)} samples at a {measurements.cutoff:.4g} Hz cutoff")
-    print(f"{base.count} base parameters of {len(base.names)}; not identifiable by any motion: "
-          f"{', '.join(base.unidentifiable) or 'none'}")
-    print(f"RMS force residual: config {result.rms_config:.4g} N, identified {result.rms:.4g} N")
+    say(f"{base.count} base parameters of {len(base.names)}; not identifiable by any motion: "
+        f"{', '.join(base.unidentifiable) or 'none'}")
+    say(f"RMS force residual: config {result.rms_config:.4g} N, identified {result.rms:.4g} N")
     print(f"wrote {', '.join(str(path) for path in files)}")
     return 0

@@ -19,7 +19,7 @@ from ..io.results_csv import reaction_keys
 from ..runner import run_to_folder
 from ..robot import actuator_unit
 from ..viz.plots import save_plots, save_reactions_plot
-from .common import DEFAULT_OUT, EPILOG, FORMATTER, add_config_argument, fixed, load, output_folder
+from .common import DEFAULT_OUT, EPILOG, FORMATTER, add_config_argument, fixed, load, output_folder, say, wrapped
 
 _RUN_DESCRIPTION = """\
 Evaluate the robot and trajectory of a TOML config file (CONFIG) and write
@@ -142,15 +142,15 @@ def run_command(args):
     print(f"{title}: {summary.samples} samples, t = {first:g} .. {last:g} s")
     print()
     print(summary_table(summary.peaks, robot.legs, robot.actuator_joints))
-    print(f"largest singularity measure {summary.peaks['singularity_measure']:.4g} "
-          f"(singular above {robot.model.singularity_condition:g})")
+    say(f"largest singularity measure {summary.peaks['singularity_measure']:.4g} "
+        f"(singular above {robot.model.singularity_condition:g})")
     if args.reactions:
         print()
         print(reactions_table(summary.peaks, robot))
         scale = max(1.0, float(summary.peaks["force"].max()))
-        print(f"Newton-Euler's actuator forces agree with the virtual powers' to "
-              f"{summary.peaks['newton_euler_difference']:.3g} N ({summary.peaks['newton_euler_difference'] / scale:.1e} "
-              "of the peak force)")
+        difference, unit = summary.peaks["newton_euler_difference"], actuator_unit(robot.actuator_joints, "force")
+        say(f"actuator forces: Newton-Euler's agree with the virtual powers' to {difference:.3g} {unit} "
+            f"({difference / scale:.1e} of the peak)")
     for line in summary.limit_report:
         print(f"paradyn: warning: {line}", file=sys.stderr)
     print()
@@ -237,8 +237,8 @@ def reactions_table(peaks, robot):
         rows += [(f"peak |{joint}| ({name})", _reaction(v), *blank, unit) for name, v in kept]
     text = table_text(rows)
     if zero:
-        text += (f"\nzero along the motion (below {ROUND_OFF:g} of the peak force, round-off): "
-                 + "; ".join(zero))
+        text += "\n" + wrapped(f"zero along the motion (below {ROUND_OFF:g} of the peak force, round-off): "
+                                + "; ".join(zero))
     return text
 
 

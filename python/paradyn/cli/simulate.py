@@ -11,7 +11,7 @@ from ..io.simulation_csv import write_simulation_csv
 from ..robot import Robot, actuator_unit
 from ..viz.simulation_plots import RUN_LABELS, error_unit, save_simulation_plots
 from .common import (DEFAULT_OUT, EPILOG, FORMATTER, add_config_argument, load, make_folder, non_negative_number,
-                     output_folder, positive_integer, positive_number, written)
+                     output_folder, positive_integer, positive_number, say, written)
 
 RUNS = ("computed_torque", "stroke_pd", "open_loop", "unforced")
 """The runs ``--controller`` chooses from."""
@@ -121,8 +121,8 @@ def run_simulate(args):
     print(_table(reference, simulations, robot))
     if "unforced" in simulations:
         sim = simulations["unforced"]
-        print(f"unforced run: energy drift {sim.energy_drift:.3g} J over {sim.t[-1] - sim.t[0]:g} s "
-              f"(kinetic energy up to {sim.kinetic_energy.max():.3g} J)")
+        say(f"unforced run: energy drift {sim.energy_drift:.3g} J over {sim.t[-1] - sim.t[0]:g} s "
+            f"(kinetic energy up to {sim.kinetic_energy.max():.3g} J)")
     print()
     print(f"wrote {', '.join(str(path) for path in files)}")
 

@@ -17,7 +17,7 @@ from ..sizing import (design_warnings, frequency_map, motion_bandwidth, natural_
                       size_legs)
 from ..viz.sizing_plots import save_sizing_plots
 from ..viz.sizing_report import SIZES_NOTE, drive_rows, pump_lines, sizing_rows
-from .common import FORMATTER, add_config_argument, finite_number, load, output_folder, positive_integer
+from .common import FORMATTER, add_config_argument, finite_number, load, output_folder, positive_integer, say
 from .run import table_text
 
 DEFAULT_OUT = "paradyn-size"
@@ -198,10 +198,10 @@ def size_command(args):
     for line in pump_lines(sizing):
         print(line)
     mapped = np.isfinite(fmap.lowest)
-    print(f"lowest natural frequency: {lowest:.4g} Hz along the motions; over the map "
-          + (f"{np.nanmin(fmap.lowest):.4g} .. {np.nanmax(fmap.lowest):.4g} Hz at {int(mapped.sum())} of "
-             f"{mapped.size} poses" if mapped.any() else "no pose within the cylinders' strokes"))
-    print(f"motions' bandwidth: {bandwidth:.4g} Hz (x {config.actuator.bandwidth_factor:g} = {threshold:.4g} Hz)")
+    say(f"lowest natural frequency: {lowest:.4g} Hz along the motions; over the map "
+        + (f"{np.nanmin(fmap.lowest):.4g} .. {np.nanmax(fmap.lowest):.4g} Hz at {int(mapped.sum())} of "
+           f"{mapped.size} poses" if mapped.any() else "no pose within the cylinders' strokes"))
+    say(f"motions' bandwidth: {bandwidth:.4g} Hz (x {config.actuator.bandwidth_factor:g} = {threshold:.4g} Hz)")
     for line in design_warnings(sizing, lowest, bandwidth):
         print(f"paradyn: warning: {line}", file=sys.stderr)
     print()

@@ -15,7 +15,7 @@ from ..study import outcome
 from ..study.designs import MAX_BATCH
 from ..study.objectives import OBJECTIVES
 from ..study.spec import load_study
-from .common import FORMATTER, output_folder, positive_integer, written
+from .common import FORMATTER, output_folder, positive_integer, say, written
 
 _NEEDS = ("dask", "distributed", "pyarrow")
 
@@ -98,14 +98,14 @@ def study_command(args):
     earlier_run = f" (after {done} of an earlier run)" if done else ""
     how = "connected to" if args.scheduler else "started"
     print(f"paradyn: study {study.label}: {run.searched}; {total} designs, {_counts(rows)}")
-    print(f"evaluated {evaluated} designs{earlier_run} on {run.workers} worker{'s' * (run.workers != 1)} in "
-          f"{run.elapsed:.2f} s ({evaluated / max(run.elapsed, 1e-9):.0f} designs/s; {how} the cluster in "
-          f"{run.connecting:.1f} s)")
+    say(f"evaluated {evaluated} designs{earlier_run} on {run.workers} worker{'s' * (run.workers != 1)} in "
+        f"{run.elapsed:.2f} s ({evaluated / max(run.elapsed, 1e-9):.0f} designs/s; {how} the cluster in "
+        f"{run.connecting:.1f} s)")
     if study.goal is not None:
-        print(f"best in {study.goal}: " + (outcome.describe_row(study, rows, best) if best is not None
-                                           else "none: no design is feasible"))
+        say(f"best in {study.goal}: " + (outcome.describe_row(study, rows, best) if best is not None
+                                         else "none: no design is feasible"))
     if study.pareto is not None:
-        print(f"Pareto front of {' and '.join(study.pareto)}: {len(front)} designs")
+        say(f"Pareto front of {' and '.join(study.pareto)}: {len(front)} designs")
     if best is not None:
         print(f"its report: paradyn report {out / 'best.toml'} --out {out / 'best-report'}")
     for warning in outcome.constant_objectives(study, rows):

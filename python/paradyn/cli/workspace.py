@@ -14,7 +14,7 @@ from ..robot import actuator_unit
 from ..io.workspace_csv import write_workspace_csv
 from ..viz.workspace_plots import over_orientations, save_workspace_plots
 from ..workspace import PRESCAN_POINTS, default_slices, grid_axes, line_at_home, slice_maps, workspace_map
-from .common import FORMATTER, add_config_argument, finite_number, load, output_folder
+from .common import FORMATTER, add_config_argument, finite_number, load, output_folder, say
 
 DEFAULT_OUT = "paradyn-workspace"
 
@@ -233,10 +233,10 @@ def run_workspace(args) -> int:
         kind = ("constant-orientation workspace" if all(robot.joint_types[j] == "revolute" for j in fixed)
                 else "orientation workspace" if all(robot.joint_types[j] == "prismatic" for j in fixed)
                 else "workspace")
-        print(f"{kind} at " + ", ".join(f"{robot.coordinates[j]} {_shown(robot.joint_types[j], v):g} {_unit(robot.joint_types[j])}"
-                                        for j, v in sorted(fixed.items())))
-    print(f"grid: {_grid_text(robot, grid)}: {grid.reachable.size} poses in {elapsed:.2f} s")
-    print(summary(grid, home_line, home, robot.model.gravity, robot.actuator_joints))
+        say(f"{kind} at " + ", ".join(f"{robot.coordinates[j]} {_shown(robot.joint_types[j], v):g} {_unit(robot.joint_types[j])}"
+                                      for j, v in sorted(fixed.items())))
+    say(f"grid: {_grid_text(robot, grid)}: {grid.reachable.size} poses in {elapsed:.2f} s")
+    say(summary(grid, home_line, home, robot.model.gravity, robot.actuator_joints))
     print(f"wrote {', '.join(str(path) for path in files)}")
     return 0
 
