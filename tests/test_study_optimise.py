@@ -6,7 +6,6 @@ optimisation resumes to the same designs; the plots."""
 
 import logging
 import math
-import pathlib
 import tomllib
 import types
 
