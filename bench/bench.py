@@ -421,7 +421,7 @@ def identification_s(robot, seconds=20.0, rate=1000.0, seed=20261224):
     import scipy.signal  # noqa: F401  (imported by filtered on its first call: not timed)
 
     from paradyn.identify import base_parameters, filtered, identify
-    from paradyn.identify.excitation import series
+    from paradyn.identify.excitation_design import series
 
     rng = np.random.default_rng(seed)
     names, values = robot.inertial_parameters
@@ -447,6 +447,24 @@ def identification_s(robot, seconds=20.0, rate=1000.0, seed=20261224):
         robot.regressor(q, qd, qdd)
         repeats.append(time.perf_counter() - begin)
     return middle - start, end - middle, 1e9 * min(repeats) / len(t)
+
+
+def start_up_s(argv, runs=5):
+    """The median wall time (s) of `runs` fresh processes of `argv`, run in
+    an empty folder (what a user waits for before any output)."""
+    import shutil
+    import tempfile
+
+    command = shutil.which(argv[0]) if argv[0] == "paradyn" else None
+    argv = [command, *argv[1:]] if command else [sys.executable, *(["-m"] if argv[0] == "paradyn" else []), *argv]
+    times = []
+    with tempfile.TemporaryDirectory() as folder:
+        for _ in range(runs):
+            start = time.perf_counter()
+            subprocess.run(argv, cwd=folder, check=True, stdout=subprocess.DEVNULL, env={**os.environ,
+                                                                                       "MPLBACKEND": "Agg"})
+            times.append(time.perf_counter() - start)
+    return statistics.median(times)
 
 
 def cpu_model():
@@ -539,6 +557,9 @@ def main():
     two = batch_ns(robot, sizes["1e6"], repeats["1e6"], threads=2, outputs=ACTUATOR_OUTPUTS)
     result.update(py_batch_ns_1e6_threads_1=one, py_batch_ns_1e6_threads_2=two, threads_speedup_2=one / two)
 
+    result.update(import_s=start_up_s(["-c", "import paradyn"]), cli_help_s=start_up_s(["paradyn", "--help"]),
+                  run_example_s=start_up_s(["paradyn", "run", "--quiet"]))
+
     for label, member in (("paper", robot), ("stewart", stewart)):
         qr, estimation, regressor = identification_s(member, 2.0 if quick else 20.0)
         result[f"base_parameters_{label}_s"], result[f"identification_{label}_s"] = qr, estimation
@@ -611,6 +632,9 @@ def main():
         ("  Gough-Stewart", result["base_parameters_stewart_s"], "s", ""),
         (f"Identification of {run_length} at 1 kHz, paper", result["identification_paper_s"], "s", ""),
         ("  Gough-Stewart", result["identification_stewart_s"], "s", ""),
+        ("import paradyn, a fresh process (median of 5)", result["import_s"], "s", "<= 0.25"),
+        ("paradyn --help", result["cli_help_s"], "s", "<= 0.4"),
+        ("paradyn run, the paper's example", result["run_example_s"], "s", "<= 1.2"),
     ]
     print(f"paradyn benchmarks on {result['cpu']}, {result['nproc']} cores, core build {result['core_build']}"
           + (" (--quick)" if quick else ""))

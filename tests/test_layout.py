@@ -4,10 +4,12 @@ module that defines it, and the model layer does not depend on files,
 figures or the command line."""
 
 import ast
+import importlib
 import pathlib
 import re
 import subprocess
 import sys
+import types
 
 import pytest
 
@@ -192,3 +194,21 @@ def test_import_paradyn_leaves_scipy_and_matplotlib_for_later():
     code = "import sys, paradyn; print(sorted(m for m in ('scipy', 'matplotlib') if m in sys.modules))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_the_command_line_s_help_leaves_scipy_matplotlib_and_tqdm_for_later():
+    # Every command's parser is built for --help; each imports what it computes with when it runs.
+    code = ("import sys\nfrom paradyn.cli import main\ntry:\n    main(['--help'])\nexcept SystemExit:\n    pass\n"
+            "print(sorted(m for m in ('scipy', 'matplotlib', 'tqdm', 'cvxpy') if m in sys.modules), file=sys.stderr)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stderr.strip() == "[]"
+
+
+@pytest.mark.parametrize("package", ["paradyn.identify", "paradyn.calibrate"])
+def test_a_lazily_imported_name_is_what_its_module_defines_once_every_module_is_imported(package):
+    # Importing a submodule binds its name on the package: a name that is also a submodule's would then be the module.
+    module = importlib.import_module(package)
+    for path in sorted(pathlib.Path(module.__file__).parent.glob("*.py")):
+        importlib.import_module(f"{package}.{path.stem}")
+    for name in module.__all__:
+        assert not isinstance(getattr(module, name), types.ModuleType), f"{package}.{name} is a module"

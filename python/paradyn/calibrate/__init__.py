@@ -10,10 +10,8 @@
 - :func:`accuracy`: the forward kinematics' pose error on validation poses.
 """
 
-from .calibration import Calibration, calibrate
-from .fit import Noise
-from .geometry import Geometry
-from .measurements import PoseMeasurements, read_pose_measurements, write_pose_measurements
+
+from ..lazy import lazy_exports
 
 __all__ = [
     "Calibration",
@@ -24,3 +22,13 @@ __all__ = [
     "read_pose_measurements",
     "write_pose_measurements",
 ]
+
+__getattr__, __dir__ = lazy_exports(__name__, {
+    "Calibration": ".calibration",
+    "Geometry": ".geometry",
+    "Noise": ".fit",
+    "PoseMeasurements": ".measurements",
+    "calibrate": ".calibration",
+    "read_pose_measurements": ".measurements",
+    "write_pose_measurements": ".measurements",
+})

@@ -4,12 +4,8 @@ poses, the forward kinematics' accuracy. Files are written after every
 computation has succeeded."""
 
 from ..calibrate import Noise, calibrate, read_pose_measurements
-from ..calibrate.accuracy import accuracy
 from ..errors import ParadynError
 from ..io.atomic import atomic_write
-from ..io.calibration_csv import write_accuracy, write_calibration_parameters, write_residuals
-from ..io.config_writer import config_document
-from ..io.toml_writer import dumps
 from .common import (FORMATTER, add_config_argument, finite_number, load, make_folder, output_folder,
                      positive_number, say, written)
 
@@ -75,6 +71,10 @@ def add_command(commands):
 
 def calibrate_command(args) -> int:
     """``paradyn calibrate``: read, calibrate, validate, write, print."""
+    from ..calibrate.accuracy import accuracy
+    from ..io.calibration_csv import write_accuracy, write_calibration_parameters, write_residuals
+    from ..io.config_writer import config_document
+    from ..io.toml_writer import dumps
     from ..viz.calibration_plots import accuracy_png, residuals_png
     from ..viz.figures import write_pngs
 

@@ -1,9 +1,7 @@
 """``paradyn excite``: design an exciting motion for identification and
 write it as a motion CSV file, with its plot."""
 
-from ..identify import excitation
 from ..identify.bounds import TILT_MAX
-from ..io.motion_csv import write_motion_csv
 from .common import (FORMATTER, add_config_argument, load, make_folder, output_file, positive_integer, positive_number,
                      say, written)
 
@@ -53,6 +51,8 @@ def add_command(commands):
 
 def excite_command(args) -> int:
     """``paradyn excite``: design, then write the CSV file and its plot, each whole or not at all."""
+    from ..identify import excitation
+    from ..io.motion_csv import write_motion_csv
     from ..viz.figures import write_pngs
     from ..viz.identification_plots import excitation_png
 

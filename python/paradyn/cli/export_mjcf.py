@@ -1,7 +1,6 @@
 """``paradyn export-mjcf``: the robot as a MuJoCo model (MJCF), one XML file."""
 
 from ..errors import ConfigError
-from ..export.mjcf import mjcf
 from ..io.atomic import atomic_write
 from .common import FORMATTER, add_config_argument, load, make_folder, output_file, written
 
@@ -32,6 +31,7 @@ def add_command(commands):
 
 def export_command(args) -> int:
     """``paradyn export-mjcf``: the MJCF model of the config's robot, written whole or not at all."""
+    from ..export.mjcf import mjcf
     out = output_file(args.out, ".xml", "an")
     setup = load(args.config)
     try:

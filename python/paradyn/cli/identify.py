@@ -3,12 +3,7 @@ measured run; the identified config, the parameters and a plot of the
 forces. Files are written after every computation has succeeded."""
 
 from ..errors import ConfigError, ParadynError
-from ..identify import base_parameters, filtered, identify, read_measurements
-from ..identify.estimate import cvxpy
 from ..io.atomic import atomic_write
-from ..io.config_writer import config_document
-from ..io.parameters_csv import write_parameters_csv
-from ..io.toml_writer import dumps
 from .common import FORMATTER, add_config_argument, load, make_folder, output_folder, positive_number, say, written
 
 DEFAULT_OUT = "paradyn-identified"
@@ -52,6 +47,11 @@ def add_command(commands):
 
 def identify_command(args) -> int:
     """``paradyn identify``: read, identify, write, print."""
+    from ..identify import base_parameters, filtered, identify, read_measurements
+    from ..identify.estimate import cvxpy
+    from ..io.config_writer import config_document
+    from ..io.parameters_csv import write_parameters_csv
+    from ..io.toml_writer import dumps
     from ..viz.figures import write_pngs
     from ..viz.identification_plots import forces_png
 

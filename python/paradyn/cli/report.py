@@ -1,7 +1,6 @@
 """``paradyn report``: one self-contained HTML report of a run, by both
 inverse-dynamics methods; written whole or not at all."""
 
-from ..viz.report import write_report
 from .common import DEFAULT_OUT, FORMATTER, add_config_argument, evaluate, make_folder, output_folder, written
 
 _REPORT_DESCRIPTION = """\
@@ -37,6 +36,7 @@ def add_command(commands):
 
 def report_command(args) -> int:
     """``paradyn report``: evaluate by both methods, write DIR/report.html."""
+    from ..viz.report import write_report
     out = output_folder(args.out)
     setup, title, (results, reactions) = evaluate(args.config, ("virtual_powers", "newton_euler"))
     make_folder(out, "--out")

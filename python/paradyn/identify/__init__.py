@@ -12,11 +12,8 @@
   measured.
 """
 
-from .base import BaseParameters, base_parameters, state_samples
-from .estimate import Identification, identify
-from .excitation import Excitation, excitation
-from .measurements import Measurements, filtered, read_measurements, write_measurements
-from .rehearsal import measured_run
+
+from ..lazy import lazy_exports
 
 __all__ = [
     "BaseParameters",
@@ -32,3 +29,18 @@ __all__ = [
     "state_samples",
     "write_measurements",
 ]
+
+__getattr__, __dir__ = lazy_exports(__name__, {
+    "BaseParameters": ".base",
+    "Excitation": ".excitation_design",
+    "Identification": ".estimate",
+    "Measurements": ".measurements",
+    "base_parameters": ".base",
+    "excitation": ".excitation_design",
+    "filtered": ".measurements",
+    "identify": ".estimate",
+    "measured_run": ".rehearsal",
+    "read_measurements": ".measurements",
+    "state_samples": ".base",
+    "write_measurements": ".measurements",
+})
