@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -95,73 +96,9 @@ nb::tuple evaluate_batch(const Model& model, Samples q, Samples qd, Samples qdd,
   return nb::make_tuple(result, nb::none(), report);
 }
 
-// One sample for Robot.evaluate_one, read like a dict of the batch's keys (t,
-// q, qd, qdd and the outputs) without the sample axis. Its values are written
-// once, flat; an array is made only when it is read, then kept: making them
-// all would cost more than evaluating the sample.
-class OneSample {
- public:
-  // (OneSample, None), or (None, (leg, reason, measure)) when the sample fails.
-  using Vector = nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
-
-  static nb::tuple evaluate(const Model& model, Vector q_in, Vector qd_in, Vector qdd_in, bool newton, bool check) {
-    const Eigen::Index k = model.coordinates();
-    for (const Vector* v : {&q_in, &qd_in, &qdd_in}) {
-      if (static_cast<Eigen::Index>(v->shape(0)) != k) {
-        throw std::invalid_argument("expected " + std::to_string(k) + " values per sample");
-      }
-    }
-    const Eigen::Map<const Eigen::VectorXd> q(q_in.data(), k), qd(qd_in.data(), k), qdd(qdd_in.data(), k);
-    std::vector<BatchColumn> every;
-    for (const Output* o : select_outputs(model, newton ? Method::newton_euler : Method::virtual_powers, nullptr)) {
-      every.push_back({o, nullptr, o->size(model)});
-    }
-    Batch batch(model, every, BatchOptions{check, nullptr});
-    const Status status = batch.evaluate(q, qd, qdd);
-    if (!batch.kept()) {
-      const SampleFailure& f = batch.failure();
-      return nb::make_tuple(nb::none(), nb::make_tuple(leg_name(model, f.leg), std::string(status_name(status)),
-                                                       std::string(describe(status)),
-                                                       std::isnan(f.measure) ? nb::none() : nb::cast(f.measure)));
-    }
-    const bool singular = status != Status::ok;
-    auto* one = new OneSample(model, newton && !singular);
-    nb::object owner = nb::cast(one, nb::rv_policy::take_ownership);
-    const Data& data = batch.data();
-    one->values_[0] = 0.0;  // t
-    Eigen::Map<Eigen::VectorXd>(&one->values_[1], k) = data.q;
-    Eigen::Map<Eigen::VectorXd>(&one->values_[1 + k], k) = data.qd;
-    Eigen::Map<Eigen::VectorXd>(&one->values_[1 + 2 * k], k) = data.qdd;
-    for (const Entry& e : one->entries_) {
-      if (!e.output) continue;
-      double* out = &one->values_[e.offset];
-      batch.write(*e.output, out);
-      if (!singular && !std::all_of(out, out + e.size, [](double x) { return std::isfinite(x); })) {
-        return nb::make_tuple(nb::none(), nb::make_tuple(std::string(), std::string("non_finite_result"),
-                                                         not_finite(e.output->name), nb::none()));
-      }
-    }
-    return nb::make_tuple(owner, nb::none());
-  }
-
-  nb::object get(const std::string& name) {
-    const auto found = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return name == e.name; });
-    if (found == entries_.end()) throw nb::key_error(name.c_str());
-    nb::object& cached = cache_[static_cast<size_t>(found - entries_.begin())];
-    if (!cached.is_valid()) cached = make(*found);
-    return cached;
-  }
-
-  size_t size() const { return entries_.size(); }
-
-  nb::object iter() const {
-    std::vector<const char*> names;
-    for (const Entry& e : entries_) names.push_back(e.name);
-    return nb::iter(nb::cast(names));
-  }
-
- private:
-  // Where each key's values lie in values_.
+// Where each key of one sample's values lies: t, q, qd, qdd and the outputs
+// of a method, as the batch's keys without the sample axis.
+struct SampleLayout {
   struct Entry {
     const char* name;
     std::vector<size_t> shape;
@@ -170,21 +107,51 @@ class OneSample {
     size_t size;
   };
 
-  OneSample(const Model& model, bool reactions) {
+  SampleLayout(const Model& model, Method method) {
     const size_t k = static_cast<size_t>(model.coordinates());
-    entries_ = {{"t", {}, nullptr, 0, 1}, {"q", {k}, nullptr, 1, k}, {"qd", {k}, nullptr, 1 + k, k},
-                {"qdd", {k}, nullptr, 1 + 2 * k, k}};
-    size_t offset = 1 + 3 * k;
-    for (const Output& o : outputs()) {
-      if (!o.available(model) || !o.by_default(reactions ? Method::newton_euler : Method::virtual_powers)) continue;
-      entries_.push_back({o.name, o.shape(model), &o, offset, o.size(model)});
-      offset += o.size(model);
+    entries = {{"t", {}, nullptr, 0, 1}, {"q", {k}, nullptr, 1, k}, {"qd", {k}, nullptr, 1 + k, k},
+               {"qdd", {k}, nullptr, 1 + 2 * k, k}};
+    size = 1 + 3 * k;
+    for (const Output* o : select_outputs(model, method, nullptr)) {
+      entries.push_back({o->name, o->shape(model), o, size, o->size(model)});
+      size += o->size(model);
     }
-    values_.resize(offset);
-    cache_.resize(entries_.size());
   }
 
-  nb::object make(const Entry& e) const {
+  std::vector<Entry> entries;
+  size_t size = 0;
+};
+
+// One sample's values, read like a dict of the batch's keys. Its values are
+// written once, flat; an array is made only when it is read, then kept:
+// making them all would cost more than evaluating the sample.
+class OneSample {
+ public:
+  OneSample(std::shared_ptr<const SampleLayout> layout)
+      : layout_(std::move(layout)), values_(layout_->size), cache_(layout_->entries.size()) {}
+
+  double* values() { return values_.data(); }
+  const SampleLayout& layout() const { return *layout_; }
+
+  nb::object get(const std::string& name) {
+    const auto& entries = layout_->entries;
+    const auto found = std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return name == e.name; });
+    if (found == entries.end()) throw nb::key_error(name.c_str());
+    nb::object& cached = cache_[static_cast<size_t>(found - entries.begin())];
+    if (!cached.is_valid()) cached = make(*found);
+    return cached;
+  }
+
+  size_t size() const { return layout_->entries.size(); }
+
+  nb::object iter() const {
+    std::vector<const char*> names;
+    for (const auto& e : layout_->entries) names.push_back(e.name);
+    return nb::iter(nb::cast(names));
+  }
+
+ private:
+  nb::object make(const SampleLayout::Entry& e) const {
     // Scalars as numpy.float64, as a batch's arrays give them. Released, not
     // owned: nothing to destroy after the interpreter has gone.
     static const nb::handle float64 = nb::object(nb::module_::import_("numpy").attr("float64")).release();
@@ -195,9 +162,82 @@ class OneSample {
     return nb::cast(nb::ndarray<nb::numpy, double>(values, e.shape.size(), e.shape.data(), owner));
   }
 
-  std::vector<Entry> entries_;
+  std::shared_ptr<const SampleLayout> layout_;
   std::vector<double> values_;
   std::vector<nb::object> cache_;
+};
+
+// The single sample behind Robot.evaluate_one: a Batch per method and check,
+// made on first use and kept with its layout, so that a call allocates only
+// its sample's values. Called with the GIL held, one call at a time.
+class SampleEvaluator {
+ public:
+  using Vector = nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
+
+  explicit SampleEvaluator(const Model& model) : model_(model) {}
+
+  // (OneSample, None), or (None, (leg, status, reason, measure)) when the sample fails.
+  nb::tuple evaluate(Vector q_in, Vector qd_in, Vector qdd_in, bool newton, bool check) {
+    const Eigen::Index k = model_.coordinates();
+    for (const Vector* v : {&q_in, &qd_in, &qdd_in}) {
+      if (static_cast<Eigen::Index>(v->shape(0)) != k) {
+        throw std::invalid_argument("expected " + std::to_string(k) + " values per sample");
+      }
+    }
+    const Eigen::Map<const Eigen::VectorXd> q(q_in.data(), k), qd(qd_in.data(), k), qdd(qdd_in.data(), k);
+    Batch& batch = batch_for(newton, check);
+    batch.clear_failure();
+    const Status status = batch.evaluate(q, qd, qdd);
+    if (!batch.kept()) {
+      const SampleFailure& f = batch.failure();
+      return nb::make_tuple(nb::none(), nb::make_tuple(leg_name(model_, f.leg), std::string(status_name(status)),
+                                                       std::string(describe(status)),
+                                                       std::isnan(f.measure) ? nb::none() : nb::cast(f.measure)));
+    }
+    // A singular sample kept has no reactions: its keys are the virtual powers'.
+    const bool singular = status != Status::ok;
+    auto* one = new OneSample(layout_for(newton && !singular));
+    nb::object owner = nb::cast(one, nb::rv_policy::take_ownership);
+    const Data& data = batch.data();
+    double* values = one->values();
+    values[0] = 0.0;  // t
+    Eigen::Map<Eigen::VectorXd>(values + 1, k) = data.q;
+    Eigen::Map<Eigen::VectorXd>(values + 1 + k, k) = data.qd;
+    Eigen::Map<Eigen::VectorXd>(values + 1 + 2 * k, k) = data.qdd;
+    for (const auto& e : one->layout().entries) {
+      if (!e.output) continue;
+      double* out = values + e.offset;
+      batch.write(*e.output, out);
+      if (!singular && !std::all_of(out, out + e.size, [](double x) { return std::isfinite(x); })) {
+        return nb::make_tuple(nb::none(), nb::make_tuple(std::string(), std::string("non_finite_result"),
+                                                         not_finite(e.output->name), nb::none()));
+      }
+    }
+    return nb::make_tuple(owner, nb::none());
+  }
+
+ private:
+  Batch& batch_for(bool newton, bool check) {
+    std::unique_ptr<Batch>& batch = batches_[2 * newton + check];
+    if (!batch) {
+      std::vector<BatchColumn> every;
+      for (const Output* o : select_outputs(model_, newton ? Method::newton_euler : Method::virtual_powers, nullptr)) {
+        every.push_back({o, nullptr, o->size(model_)});
+      }
+      batch = std::make_unique<Batch>(model_, std::move(every), BatchOptions{check, nullptr});
+    }
+    return *batch;
+  }
+
+  const std::shared_ptr<const SampleLayout>& layout_for(bool newton) {
+    std::shared_ptr<const SampleLayout>& layout = layouts_[newton];
+    if (!layout) layout = std::make_shared<const SampleLayout>(model_, newton ? Method::newton_euler : Method::virtual_powers);
+    return layout;
+  }
+
+  const Model& model_;
+  std::unique_ptr<Batch> batches_[4];
+  std::shared_ptr<const SampleLayout> layouts_[2];
 };
 
 const char* axis_name(OutputAxis axis) {
@@ -249,10 +289,12 @@ void bind_inverse_model(nb::module_& m) {
       .def("__getitem__", &OneSample::get)
       .def("__len__", &OneSample::size)
       .def("__iter__", &OneSample::iter);
-  m.def("evaluate_one", &OneSample::evaluate, "model"_a, "q"_a.noconvert(), "qd"_a.noconvert(),
-        "qdd"_a.noconvert(), "newton_euler"_a = false, "check"_a = true,
-        "Evaluate one sample (float64 arrays of k values, no conversion); returns (OneSample, None), or (None, (leg, status, "
-        "reason, measure)) when it fails.");
+  nb::class_<SampleEvaluator>(m, "SampleEvaluator", "One sample at a time on a model, its workspace kept between calls.")
+      .def(nb::init<const Model&>(), "model"_a, nb::keep_alive<1, 2>())
+      .def("evaluate", &SampleEvaluator::evaluate, "q"_a.noconvert(), "qd"_a.noconvert(), "qdd"_a.noconvert(),
+           "newton_euler"_a = false, "check"_a = true,
+           "Evaluate one sample (float64 arrays of k values, no conversion); returns (OneSample, None), or (None, "
+           "(leg, status, reason, measure)) when it fails.");
   m.def("evaluate_batch", &evaluate_batch, "model"_a, "q"_a, "qd"_a, "qdd"_a, "method"_a = "virtual_powers",
         "threads"_a = 0, "outputs"_a = nb::none(), "check"_a = true, "limits"_a = nb::none(),
         "Evaluate N samples over `threads` threads (0: all cores) into the named outputs (None: all); returns "

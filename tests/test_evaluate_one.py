@@ -100,3 +100,34 @@ def test_a_singular_leg_names_the_joint_at_fault():
                        r"\(rod perpendicular to its slider\): singularity measure [0-9.e+]+ above "
                        r"limits.singularity_condition 1e\+04$"):
         robot.evaluate_one(pose, rest, rest)
+
+
+def test_calls_in_any_order_give_each_sample_its_own_values_and_failure(rng):
+    # evaluate_one keeps its workspace between calls: a sample after a failed
+    # one, a failure after another, and the results of earlier calls are each
+    # the batch's.
+    robot = paradyn.Robot(**random_parameters(rng))
+    q, qd, qdd = random_motion(rng, robot.home_height, 3)
+    batch = robot.evaluate(q, qd, qdd, method="newton_euler")
+    earlier = []
+    for s in (0, 1, 2):
+        with pytest.raises(paradyn.PoseError, match=r"^t = 0 s \(sample 0\): NaN or infinity"):
+            robot.evaluate_one([np.nan, 0.0, 0.0], qd[s], qdd[s], method="newton_euler")
+        earlier.append(robot.evaluate_one(q[s], qd[s], qdd[s], method="newton_euler"))
+    for s, one in enumerate(earlier):
+        for name in ("force", "ball_force", "hooke_angle", "jacobian_cond"):
+            np.testing.assert_array_equal(one[name], batch[name][s], err_msg=name)
+    # Singular samples in turn, each named as on a robot's first call.
+    home = float(paradyn.Robot().evaluate_one(robot.home, np.zeros(3), np.zeros(3)).jacobian_cond)
+    strict = paradyn.Robot(singularity_condition=1.5 * home)
+    poses = strict.home + rng.uniform(-0.3, 0.3, (200, 3))
+    measures = strict.evaluate(poses, np.zeros_like(poses), np.zeros_like(poses), check=False).jacobian_cond
+    messages = []
+    for pose in poses[measures > 1.6 * home][:3]:
+        with pytest.raises(paradyn.SingularityError) as first_call:
+            paradyn.Robot(singularity_condition=1.5 * home).evaluate_one(pose, np.zeros(3), np.zeros(3))
+        with pytest.raises(paradyn.SingularityError) as later_call:
+            strict.evaluate_one(pose, np.zeros(3), np.zeros(3))
+        assert str(later_call.value) == str(first_call.value)
+        messages.append(str(first_call.value))
+    assert len(set(messages)) == 3

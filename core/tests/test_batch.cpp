@@ -80,6 +80,24 @@ TEST(Batch, CheckedSingularSampleFailsWithItsLegAndMeasure) {
   EXPECT_TRUE(std::isinf(batch.failure().measure));
 }
 
+// A Batch reused sample by sample (Robot.evaluate_one): after clear_failure()
+// the failure is the next sample's, not the first one's.
+TEST(Batch, ClearedFailureIsTheNextSamples) {
+  const Model model = one_leg_robot();  // one coordinate, z
+  Columns out(model, 1);
+  Batch batch(model, out.columns, BatchOptions{true, nullptr});
+  const auto z = [](double value) { return Eigen::VectorXd::Constant(1, value); };
+  EXPECT_EQ(batch.evaluate(z(std::nan("")), z(0.0), z(0.0)), Status::non_finite_input);
+  EXPECT_EQ(batch.failure().status, Status::non_finite_input);
+  batch.clear_failure();
+  EXPECT_EQ(batch.evaluate(z(0.0), z(0.0), z(0.0)), Status::singular_hooke_joint);
+  EXPECT_EQ(batch.failure().status, Status::singular_hooke_joint);
+  EXPECT_EQ(batch.failure().leg, 0);
+  batch.clear_failure();
+  EXPECT_EQ(batch.evaluate(z(0.5), z(0.0), z(0.0)), Status::ok);
+  EXPECT_EQ(batch.failure().status, Status::ok);
+}
+
 // Near a singular Jacobian every stage runs: a kept sample has every output,
 // and its measure says how singular it is.
 TEST(Batch, SampleNearASingularJacobianKeepsEveryOutput) {

@@ -167,6 +167,7 @@ class Robot:
         self._actuator_joints = tuple(leg.bodies[leg.actuated][1] for leg in legs)  # (body, joint type, joint)
         self._home = np.array(model.home)
         self._home.setflags(write=False)
+        self._single = None  # evaluate_one's workspace, made on its first call
 
     @classmethod
     def from_mechanism(cls, mechanism: Mechanism, *, singularity_condition=None) -> Robot:
@@ -415,12 +416,14 @@ class Robot:
         if method not in METHODS:
             raise ValueError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
         newton, k = method == "newton_euler", len(self._coordinates)
+        if self._single is None:
+            self._single = _core.SampleEvaluator(self._model)
         try:  # float64 arrays of shape (k,) go to the core as they are
-            sample, failure = _core.evaluate_one(self._model, q, qd, qdd, newton, bool(check))
+            sample, failure = self._single.evaluate(q, qd, qdd, newton, bool(check))
         except (TypeError, ValueError):  # anything else: convert it, or name the culprit
             vectors = (_samples(name, np.reshape(real_array(name, value), (1, -1)), k)[0]
                        for name, value in (("q", q), ("qd", qd), ("qdd", qdd)))
-            sample, failure = _core.evaluate_one(self._model, *vectors, newton, bool(check))
+            sample, failure = self._single.evaluate(*vectors, newton, bool(check))
         if failure is not None:
             leg, status, reason, measure = failure
             raise self._failure("t = 0 s (sample 0)", leg, status, reason, measure)

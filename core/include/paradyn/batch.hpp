@@ -115,6 +115,8 @@ class Batch {
   void write(const Output& output, double* out) const;
 
   const SampleFailure& failure() const { return failure_; }
+  // Forget the failure recorded, to evaluate a new block (or sample) with this Batch.
+  void clear_failure() { failure_ = SampleFailure{}; }
   const LimitReport& limit_report() const { return limit_report_; }
   const std::vector<BatchColumn>& columns() const { return columns_; }
   const Data& data() const { return data_; }
