@@ -114,9 +114,9 @@ def batch_ns(robot, n, repeats, threads=None, outputs=None, motion=random_motion
     return 1e9 * statistics.median(times) / n
 
 
-def single_us(robot, calls):
+def single_us(robot, calls, motion=random_motion):
     """Median µs of one Robot.evaluate_one call."""
-    q, qd, qdd = random_motion(robot, calls)
+    q, qd, qdd = motion(robot, calls)
     times = []
     for i in range(calls):
         start = time.perf_counter()
@@ -532,6 +532,8 @@ def main():
     result["py_batch_stewart_ns_1e5_threads_1"] = batch_ns(stewart, sizes["1e5"], repeats["1e5"], threads=1,
                                                            outputs=ACTUATOR_OUTPUTS, motion=member_motion)
     result["py_single_us"] = single_us(robot, 300 if quick else 5000)
+    result["py_single_stewart_us"] = single_us(stewart, 300 if quick else 5000, motion=member_motion)
+    result["py_batch_one_us"] = 1e-3 * batch_ns(robot, 1, 300 if quick else 5000, outputs=ACTUATOR_OUTPUTS)
     result["pinocchio_ns"] = pinocchio_ns(robot, 200 if quick else 2000)
     result["ratio_vs_pinocchio"] = result["pinocchio_ns"] / result["py_batch_ns_1e5"]
     result["ratio_vs_pinocchio_all"] = result["pinocchio_ns"] / result["py_batch_all_ns_1e5"]
@@ -597,7 +599,9 @@ def main():
     for key, n in sizes.items():
         rows.append((f"Python batch, N = {n:,}, every output", result[f"py_batch_all_ns_{key}"], "ns/sample", ""))
     rows += [
-        ("Python evaluate_one", result["py_single_us"], "µs", "<= 5"),
+        ("Python evaluate_one", result["py_single_us"], "µs", "<= 2"),
+        ("  Gough-Stewart", result["py_single_stewart_us"], "µs", ""),
+        ("Python batch of one sample, actuator outputs", result["py_batch_one_us"], "µs", "<= 10"),
         ("Pinocchio (rnea + constraint Jacobians + solve)", result["pinocchio_ns"], "ns/sample", ""),
         (f"  Pinocchio / Python batch at N = {sizes['1e5']:,}", result["ratio_vs_pinocchio"], "x", ">= 30"),
         ("  Pinocchio / Python batch, every output", result["ratio_vs_pinocchio_all"], "x", ""),

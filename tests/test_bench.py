@@ -20,7 +20,7 @@ KEYS = ("py_batch_ns_1e3", "py_batch_ns_1e5", "py_batch_ns_1e6", "py_batch_all_n
         "py_batch_stewart_ns_1e5", "pinocchio_stewart_ns", "pinocchio_stewart_one_core_ns",
         "ratio_vs_pinocchio_stewart", "mujoco_step_ns", "mujoco_stewart_step_ns", "py_regressor_ns",
         "py_regressor_stewart_ns", "identification_paper_s", "identification_stewart_s", "import_s", "cli_help_s",
-        "run_example_s")
+        "run_example_s", "py_single_stewart_us", "py_batch_one_us")
 
 
 def test_quick_benchmark_ends_with_its_json():

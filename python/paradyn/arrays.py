@@ -82,6 +82,8 @@ def check_finite(name, array, error=MotionError):
         ``<name>[i][j]: not finite (nan)`` (no index for a 0-d array).
     """
     array = np.asarray(array)
+    if np.isfinite(array).all():  # the common case, without argwhere's cost
+        return
     bad = np.argwhere(~np.isfinite(np.atleast_1d(array)))
     if bad.size:
         index = tuple(bad[0])[: array.ndim]

@@ -385,10 +385,13 @@ class Robot:
         q, qd, qdd = _samples("q", q, k), _samples("qd", qd, k), _samples("qdd", qdd, k)
         if not (len(q) == len(qd) == len(qdd)):
             raise MotionError(f"q, qd, qdd: different numbers of samples ({len(q)}, {len(qd)}, {len(qdd)})")
-        t = np.arange(len(q), dtype=np.float64) if t is None else real_array("t", t)
-        if t.shape != (len(q),):
-            raise MotionError(f"t: expected shape ({len(q)},), got {t.shape}")
-        check_finite("t", t)
+        if t is None:
+            t = np.arange(len(q), dtype=np.float64)
+        else:
+            t = real_array("t", t)
+            if t.shape != (len(q),):
+                raise MotionError(f"t: expected shape ({len(q)},), got {t.shape}")
+            check_finite("t", t)
         return self._evaluate(q, qd, qdd, t, method, threads, outputs, check, limits)
 
     def _evaluate(self, q, qd, qdd, t, method, threads, outputs, check, limits):

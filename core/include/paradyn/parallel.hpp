@@ -14,7 +14,9 @@ namespace paradyn {
 // How many threads to split n samples over: `threads` (0: all cores), at
 // most one per 256 samples, at least one.
 inline unsigned thread_count(std::size_t n, unsigned threads) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  // Asked once: glibc reads the count from /sys on each call (microseconds).
+  static const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  if (threads == 0) threads = cores;
   return static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(n / 256, 1)));
 }
 
