@@ -163,3 +163,21 @@ def test_readme_config_runs():
         assert config.mechanism is not None and config.limits.checked
         results = robot.run(MotionSource(config.trajectory, robot).whole(), limits=config.limits)
         assert not results.limit_violated.any()
+
+
+@pytest.mark.parametrize("page, made", [("docs/getting-started.md", ["heavy/results.csv", "robot.png",
+                                                                     "paradyn-out/report.html"]),
+                                        ("docs/mechanisms.md", ["gs/results.csv", "paradyn-out/reactions.csv"])])
+def test_a_page_s_shell_blocks_run_as_pasted(tmp_path, page, made):
+    """Its shell blocks, in order, in one shell, from a folder with examples/;
+    but for the installs and `paradyn view`, a server that runs until Ctrl-C."""
+    text = (ROOT / page).read_text(encoding="utf-8")
+    blocks = re.findall(r"```(?:bash|sh)\n(.*?)```", text, re.DOTALL)
+    lines = [line for block in blocks for line in block.splitlines()
+             if not line.startswith(("pip install", "paradyn view"))]
+    script = f'paradyn() {{ {shlex.quote(sys.executable)} -m paradyn "$@"; }}\nset -e\n' + "\n".join(lines) + "\n"
+    done = subprocess.run(["bash", "-c", script], cwd=with_examples(tmp_path), capture_output=True, text=True,
+                          timeout=300, env={**os.environ, "MPLBACKEND": "Agg"})
+    assert done.returncode == 0, f"{page}: {done.stderr}"
+    for name in made:
+        assert (tmp_path / name).is_file(), name
