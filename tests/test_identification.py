@@ -169,16 +169,25 @@ def test_identify_prints_both_residuals(experiment, capsys):
 PRESETS = WITH_PAPER
 
 
-def robots():
-    for name in PRESETS:
-        yield name, paradyn.Robot.from_config(load_config(EXAMPLES / f"{name}.toml"))
+MEMBERS = (*PRESETS, *(f"random-{kind}" for kind in MEMBER_KINDS))
+
+
+def member(name):
+    """A preset, or a random member of a kind (drawn after those of the kinds before it)."""
+    if not name.startswith("random-"):
+        return paradyn.Robot.from_config(load_config(EXAMPLES / f"{name}.toml"))
     rng = np.random.default_rng(5)
     for kind in MEMBER_KINDS:
-        yield f"random-{kind}", paradyn.Robot.from_config(config_from_document(random_member(rng, kind)))
+        document = random_member(rng, kind)
+        if name == f"random-{kind}":
+            return paradyn.Robot.from_config(config_from_document(document))
+    raise KeyError(name)
 
 
-@pytest.mark.parametrize("name, robot", list(robots()), ids=lambda value: value if isinstance(value, str) else "")
-def test_base_parameters_give_the_forces_at_unseen_states(name, robot):
+# By name, each robot made in its test: a robot held by the parameters lives until the interpreter's end.
+@pytest.mark.parametrize("name", MEMBERS)
+def test_base_parameters_give_the_forces_at_unseen_states(name):
+    robot = member(name)
     base = base_parameters(robot)
     states = state_samples(robot, count=40, seed=99)
     y = robot.regressor(*states)
