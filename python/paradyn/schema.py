@@ -23,8 +23,10 @@ inline table. SI units, angles in radians. The keys, by form and table:
 """
 
 import dataclasses
+import functools
 import math
 import textwrap
+import types
 from dataclasses import dataclass
 
 from . import _core
@@ -134,12 +136,12 @@ class Key:
         """Whether an entry of that joint type or leg kind must set the key."""
         return self.required_for is not None and entry_type in self.required_for
 
-    @property
+    @functools.cached_property
     def table(self):
         """The dotted table the key is in (``""`` for the top level)."""
         return self.path.rpartition(".")[0]
 
-    @property
+    @functools.cached_property
     def name(self):
         """The key's name within its table."""
         return self.path.rpartition(".")[2]
@@ -495,8 +497,17 @@ def bound_problem(key, value):
 
 
 def keys_in(keys, table):
-    """{name: Key} of the keys of `keys` directly in `table` (``""``: the top level)."""
-    return {key.name: key for key in keys if key.table == table}
+    """{name: Key} of the keys of `keys` directly in `table` (``""``: the top
+    level), read-only; made once per list and table, as a study reads a
+    config for each of its designs."""
+    made = _KEYS_IN.get((id(keys), table))
+    if made is None or made[0] is not keys:
+        made = _KEYS_IN[id(keys), table] = (keys, types.MappingProxyType(
+            {key.name: key for key in keys if key.table == table}))
+    return made[1]
+
+
+_KEYS_IN = {}  # (id of a list of keys, table) -> (the list, its keys_in)
 
 
 def tables_of(keys):
