@@ -55,7 +55,13 @@ def robots():
         yield kind, robot, random_motion(rng, document, 6)
 
 
-CASES = list(robots())
+CASES = [name for name, _, _ in robots()]
+
+
+def case(name):
+    """The robot and motion of a case, drawn in the order of CASES. By name, each
+    made in its test: a robot held by pytest's parameters lives until the interpreter's end."""
+    return next((robot, motion) for found, robot, motion in robots() if found == name)
 
 
 def force_scale(y, pi, force):
@@ -63,8 +69,9 @@ def force_scale(y, pi, force):
     return max(float(np.abs(y * pi).max()), float(np.abs(force).max()))
 
 
-@pytest.mark.parametrize("name, robot, motion", CASES, ids=[c[0] for c in CASES])
-def test_regressor_times_the_parameters_is_the_force(name, robot, motion):
+@pytest.mark.parametrize("name", CASES)
+def test_regressor_times_the_parameters_is_the_force(name):
+    robot, motion = case(name)
     robot = with_friction(robot, np.random.default_rng(4))
     y = robot.regressor(*motion)
     names, pi = robot.inertial_parameters
@@ -85,8 +92,9 @@ def thickened(names, pi):
     return pi
 
 
-@pytest.mark.parametrize("name, robot, motion", CASES, ids=[c[0] for c in CASES])
-def test_each_column_is_the_forces_derivative_in_its_parameter(name, robot, motion):
+@pytest.mark.parametrize("name", CASES)
+def test_each_column_is_the_forces_derivative_in_its_parameter(name):
+    robot, motion = case(name)
     names, pi = robot.inertial_parameters
     base = robot.with_inertial_parameters(thickened(names, pi))
     pi0 = base.inertial_parameters.values
