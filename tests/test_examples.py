@@ -181,3 +181,14 @@ def test_a_page_s_shell_blocks_run_as_pasted(tmp_path, page, made):
     assert done.returncode == 0, f"{page}: {done.stderr}"
     for name in made:
         assert (tmp_path / name).is_file(), name
+
+
+def test_studies_md_reads_the_rows_of_its_example_study_as_pasted(tmp_path, monkeypatch):
+    folder = with_examples(tmp_path)
+    run("-m", "paradyn", "study", "examples/studies/paper_sweep.toml", "--quiet", cwd=folder)
+    text = (ROOT / "docs" / "studies.md").read_text(encoding="utf-8")
+    [block] = re.findall(r"```python\n(.*?)```", text, re.DOTALL)
+    monkeypatch.chdir(folder)
+    namespace = {}
+    exec(compile(block, "docs/studies.md", "exec"), namespace)
+    assert len(namespace["rows"]) == 300 and {"design", "status", "peak_power"} <= set(namespace["rows"][0])
