@@ -217,12 +217,13 @@ class SampleEvaluator {
   }
 
  private:
+  // The Batch computes the method's outputs, those of its layout.
   Batch& batch_for(bool newton, bool check) {
     std::unique_ptr<Batch>& batch = batches_[2 * newton + check];
     if (!batch) {
       std::vector<BatchColumn> every;
-      for (const Output* o : select_outputs(model_, newton ? Method::newton_euler : Method::virtual_powers, nullptr)) {
-        every.push_back({o, nullptr, o->size(model_)});
+      for (const auto& e : layout_for(newton)->entries) {
+        if (e.output) every.push_back({e.output, nullptr, e.size});
       }
       batch = std::make_unique<Batch>(model_, std::move(every), BatchOptions{check, nullptr});
     }
