@@ -13,17 +13,7 @@
 
 from ..lazy import lazy_exports
 
-__all__ = [
-    "Calibration",
-    "Geometry",
-    "Noise",
-    "PoseMeasurements",
-    "calibrate",
-    "read_pose_measurements",
-    "write_pose_measurements",
-]
-
-__getattr__, __dir__ = lazy_exports(__name__, {
+_EXPORTS = {  # name -> the submodule that defines it
     "Calibration": ".calibration",
     "Geometry": ".geometry",
     "Noise": ".fit",
@@ -31,4 +21,6 @@ __getattr__, __dir__ = lazy_exports(__name__, {
     "calibrate": ".calibration",
     "read_pose_measurements": ".measurements",
     "write_pose_measurements": ".measurements",
-})
+}
+__all__ = list(_EXPORTS)
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

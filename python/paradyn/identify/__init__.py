@@ -15,22 +15,7 @@
 
 from ..lazy import lazy_exports
 
-__all__ = [
-    "BaseParameters",
-    "Excitation",
-    "Identification",
-    "Measurements",
-    "base_parameters",
-    "excitation",
-    "filtered",
-    "identify",
-    "measured_run",
-    "read_measurements",
-    "state_samples",
-    "write_measurements",
-]
-
-__getattr__, __dir__ = lazy_exports(__name__, {
+_EXPORTS = {  # name -> the submodule that defines it
     "BaseParameters": ".base",
     "Excitation": ".excitation_design",
     "Identification": ".estimate",
@@ -43,4 +28,6 @@ __getattr__, __dir__ = lazy_exports(__name__, {
     "read_measurements": ".measurements",
     "state_samples": ".base",
     "write_measurements": ".measurements",
-})
+}
+__all__ = list(_EXPORTS)
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
