@@ -222,7 +222,7 @@ const std::vector<Output>& outputs() {
        [](S s, double* o) { *o = s.diagnostics.platform_tilt; }, OutputNeeds::diagnostics},
       {"kinetic_energy", {}, "J", "kinetic energy of the whole mechanism",
        Stage::velocities,
-       [](S s, double* o) { *o = kinetic_energy(s.data); }},
+       [](S s, double* o) { *o = kinetic_energy(s.model, s.data); }},
       {"potential_energy", {}, "J", "potential energy, sum of m g z_com",
        Stage::positions,
        [](S s, double* o) { *o = potential_energy(s.model, s.data); }},

@@ -64,9 +64,6 @@ Data::Data(const Model& model) : coordinates(model.coordinates()) {
     // keeps the moved body's reference point on it.
     chain.at_previous_origin[j] =
         j > 0 && joint.type == JointType::revolute && joint.point == model.joint(j - 1).point;
-    chain.massive[j] = joint.body.mass != 0.0;
-    chain.rotational[j] = !joint.body.inertia.isZero(0.0);
-    chain.com_at_origin[j] = joint.body.com.isZero(0.0);
   }
   for (int i = 0; i < kMaxLegs; ++i) {
     if (i < k) {
@@ -74,7 +71,6 @@ Data::Data(const Model& model) : coordinates(model.coordinates()) {
       LegChain& c = leg[i];
       for (int m = 0; m < kLegBodies; ++m) c.joint_type[m] = l.layout.bodies[m].joint;
       c.at_previous_origin = l.layout.at_previous_origin;
-      legs::visit(l, [&](const auto& kind) { legs::zero_terms(kind, c); });
     }
     for (Vec3* v : {&platform_arm[i], &ball_joint[i], &hooke_centre[i], &leg_axis[i]}) v->setZero();
     carrier_rotation[i].setIdentity();

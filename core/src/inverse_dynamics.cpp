@@ -10,8 +10,8 @@ void inverse_dynamics_k(const Model& model, Data& data) {
   const Vec3 gravity(0.0, 0.0, -model.gravity());
   // eq. (21): every body's inertia-and-weight wrench, carried down each
   // chain and projected on its joints (the legs first: they overlap).
-  for (int i = 0; i < K; ++i) chain_wrenches<kLegBodies>(data.leg[i], gravity);
-  chain_wrenches<K>(data.chain, gravity);
+  for (int i = 0; i < K; ++i) chain_wrenches<kLegBodies>(data.leg[i], model.leg(i).masses, gravity);
+  chain_wrenches<K>(data.chain, model.chain_masses(), gravity);
   // eq. (20): in the virtual motion of a unit rate of actuator j alone the
   // coordinates move at column j of J^-1 and each leg's joints at its rate
   // map L^-1 P times that (eq. 16); the actuators' virtual power, f_j,

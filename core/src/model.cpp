@@ -93,6 +93,7 @@ Leg leg_model(const LegParameters& p, const std::string& key, const Vec3& platfo
         leg.home_axis = legs::home_axis(resolved, key, leg, ball, toward);
         leg.type = resolved;
         leg.layout = legs::layout(kind);
+        leg.masses = legs::masses(resolved);
       },
       legs::type_of(p.kind));
 
@@ -213,6 +214,12 @@ Model::Model(const Mechanism& m, std::optional<PaperRobot> paper) : mechanism_(m
   }
   ChainJoint& last = chain_[coordinates_ - 1];
   last.body = with_platform(last.body, last.point, resolved_platform);
+  for (int j = 0; j < coordinates_; ++j) {
+    const Body& body = chain_[j].body;
+    chain_masses_.mass[j] = body.mass;
+    chain_masses_.rotational[j] = !body.inertia.isZero(0.0);
+    chain_masses_.com_at_origin[j] = body.com.isZero(0.0);
+  }
 
   double squared = 0.0;
   for (int i = 0; i < coordinates_; ++i) {

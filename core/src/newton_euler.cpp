@@ -15,9 +15,9 @@ struct Wrench {
 };
 
 template <int N>
-Wrench effective_wrench(const Chain<N>& c, int k, const Vec3& gravity) {
+Wrench effective_wrench(const Chain<N>& c, const ChainMasses<N>& masses, int k, const Vec3& gravity) {
   const Vec3& omega = c.omega[k];
-  return {c.mass[k] * (point_acceleration(c, k, c.com[k]) - gravity),
+  return {masses.mass[k] * (point_acceleration(c, k, c.com[k]) - gravity),
           c.inertia[k] * c.epsilon[k] + omega.cross(c.inertia[k] * omega)};
 }
 
@@ -25,11 +25,12 @@ Wrench effective_wrench(const Chain<N>& c, int k, const Vec3& gravity) {
 // body k's reference point: what joint k must transmit to move them,
 // without the ball-joint forces.
 template <int N, size_t M>
-void outer_wrenches(const Chain<N>& c, int bodies, const Vec3& gravity, std::array<Wrench, M>& out) {
+void outer_wrenches(const Chain<N>& c, const ChainMasses<N>& masses, int bodies, const Vec3& gravity,
+                    std::array<Wrench, M>& out) {
   Wrench sum;
   for (int k = bodies - 1; k >= 0; --k) {
     if (k + 1 < bodies) sum.moment += (c.origin[k + 1] - c.origin[k]).cross(sum.force);
-    const Wrench w = effective_wrench(c, k, gravity);
+    const Wrench w = effective_wrench(c, masses, k, gravity);
     sum.force += w.force;
     sum.moment += w.moment + c.com[k].cross(w.force);
     out[k] = sum;
@@ -61,7 +62,7 @@ Status newton_euler_k(const Model& model, const Data& data, Reactions& out) {
   int row = 0;
   for (int i = 0; i < K; ++i) {
     const LegChain& c = data.leg[i];
-    outer_wrenches(c, kLegBodies, gravity, leg_outer[i]);
+    outer_wrenches(c, model.leg(i).masses, kLegBodies, gravity, leg_outer[i]);
     for (int m = 0; m < kLegBodies; ++m) {
       if (m == model.leg(i).layout.actuated) continue;
       a.template block<1, 3>(row, 3 * i) = data.leg_system[i].col(m).transpose();
@@ -70,7 +71,7 @@ Status newton_euler_k(const Model& model, const Data& data, Reactions& out) {
   }
   std::array<Wrench, kMaxCoordinates> chain_outer;
   const PassiveChain& chain = data.chain;
-  outer_wrenches(chain, K, gravity, chain_outer);
+  outer_wrenches(chain, model.chain_masses(), K, gravity, chain_outer);
   for (int j = 0; j < K; ++j, ++row) {
     for (int i = 0; i < K; ++i) a.template block<1, 3>(row, 3 * i) = data.ball_velocity_map[i].col(j).transpose();
     b(row) = chain.axis[j].dot(free_part(chain, j, chain_outer[j]));
@@ -109,9 +110,9 @@ Status newton_euler_k(const Model& model, const Data& data, Reactions& out) {
 // reaction (force, moment about its reference point) from the body before,
 // that (at the next reference point) of the body after, and extra point forces.
 template <int N, typename Extra>
-double body_residual(const Chain<N>& c, int k, const Vec3& gravity, const Vec3& force, const Vec3& moment,
+double body_residual(const Chain<N>& c, const ChainMasses<N>& masses, int k, const Vec3& gravity, const Vec3& force, const Vec3& moment,
                      const Vec3* next_force, const Vec3* next_moment, const Vec3& next_origin, Extra extra) {
-  const Wrench w = effective_wrench(c, k, gravity);
+  const Wrench w = effective_wrench(c, masses, k, gravity);
   const Vec3 C = c.origin[k] + c.com[k];
   Vec3 sum_force = force - w.force;
   Vec3 sum_moment = moment + (c.origin[k] - C).cross(force) - w.moment;
@@ -146,9 +147,9 @@ double newton_euler_residual(const Model& model, const Data& data, const Reactio
         moment -= (data.ball_joint[i] - C).cross(r.ball_force[i]);
       };
       const double residual =
-          last ? body_residual(c, m, gravity, r.leg_joint_force[i][m], r.leg_joint_moment[i][m], nullptr, nullptr,
+          last ? body_residual(c, model.leg(i).masses, m, gravity, r.leg_joint_force[i][m], r.leg_joint_moment[i][m], nullptr, nullptr,
                                Vec3::Zero(), ball)
-               : body_residual(c, m, gravity, r.leg_joint_force[i][m], r.leg_joint_moment[i][m],
+               : body_residual(c, model.leg(i).masses, m, gravity, r.leg_joint_force[i][m], r.leg_joint_moment[i][m],
                                &r.leg_joint_force[i][m + 1], &r.leg_joint_moment[i][m + 1], c.origin[m + 1], none);
       worst = std::max(worst, residual);
     }
@@ -163,9 +164,9 @@ double newton_euler_residual(const Model& model, const Data& data, const Reactio
       }
     };
     const double residual =
-        last ? body_residual(chain, j, gravity, r.chain_joint_force[j], r.chain_joint_moment[j], nullptr, nullptr,
+        last ? body_residual(chain, model.chain_masses(), j, gravity, r.chain_joint_force[j], r.chain_joint_moment[j], nullptr, nullptr,
                              Vec3::Zero(), balls)
-             : body_residual(chain, j, gravity, r.chain_joint_force[j], r.chain_joint_moment[j],
+             : body_residual(chain, model.chain_masses(), j, gravity, r.chain_joint_force[j], r.chain_joint_moment[j],
                              &r.chain_joint_force[j + 1], &r.chain_joint_moment[j + 1], chain.origin[j + 1], none);
     worst = std::max(worst, residual);
   }

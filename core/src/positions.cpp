@@ -42,9 +42,12 @@ void place_chain(const Model& model, Data& data, const Eigen::Matrix<double, K, 
     c.axis[j] = axis;
     data.chain_rotation[j] = R;
     const Body& body = joint.body;
-    c.mass[j] = body.mass;
     c.com[j].noalias() = R * body.com;
-    if (c.rotational[j]) c.inertia[j].noalias() = R * body.inertia * R.transpose();
+    if (model.chain_masses().rotational[j]) {
+      c.inertia[j].noalias() = R * body.inertia * R.transpose();
+    } else {
+      c.inertia[j].setZero();
+    }
   }
   data.platform_rotation = R;
   data.platform_position = R * model.platform_origin() + t;

@@ -172,7 +172,7 @@ TEST(Allocation, NoneInTheLoopOfEveryKind) {
         diagnostics(model, data, diag);
         limit_values(model, limits, data, diag, true, values);
         report.add(static_cast<long>(s), values);
-        sink += kinetic_energy(data) + potential_energy(model, data) + mechanical_power(model, data) +
+        sink += kinetic_energy(model, data) + potential_energy(model, data) + mechanical_power(model, data) +
                 newton_euler_residual(model, data, reactions);
         const VecX strokes = data.stroke;
         const NewtonReport newton = forward_kinematics(model, data, strokes, model.home());

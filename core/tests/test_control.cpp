@@ -17,7 +17,7 @@ double energy(const Model& model, const VecX& q, const VecX& qd) {
   Data data(model);
   positions(model, data, q);
   velocities(model, data, qd);
-  return kinetic_energy(data) + potential_energy(model, data);
+  return kinetic_energy(model, data) + potential_energy(model, data);
 }
 
 // The state after `time` of a free, frictionless run with steps of dt.

@@ -26,7 +26,7 @@ TEST(InverseDynamics, ActuatorPowerIsTheRateOfMechanicalEnergy) {
       const Data now = evaluated(model, motion, 0.0);
       const Data before = evaluated(model, motion, -h);
       const Data after = evaluated(model, motion, h);
-      const auto energy = [&](const Data& d) { return kinetic_energy(d) + potential_energy(model, d); };
+      const auto energy = [&](const Data& d) { return kinetic_energy(model, d) + potential_energy(model, d); };
       // d/dt (T + V) from the energies alone, against the actuators' power.
       const double rate = (energy(after) - energy(before)) / (2 * h);
       const double power = now.power.sum();

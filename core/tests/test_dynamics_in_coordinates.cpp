@@ -27,7 +27,7 @@ TEST(MassMatrix, IsTheKineticEnergysQuadraticForm) {
       Data data = evaluated(model, motion, 0.0);
       mass_matrix(model, data);
       const MatX& M = data.mass_matrix;
-      const double energy = kinetic_energy(data);  // from every body's velocities
+      const double energy = kinetic_energy(model, data);  // from every body's velocities
       EXPECT_NEAR(0.5 * motion.qd0.dot(M * motion.qd0), energy, 1e-12 * (1.0 + energy)) << kind_name(kind);
       EXPECT_EQ((M - M.transpose()).norm(), 0.0);
       EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatX>(M).eigenvalues().minCoeff(), 0.0) << kind_name(kind);

@@ -4,6 +4,7 @@
 // there are parameters and more, so that every column of Y is checked.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -107,6 +108,61 @@ TEST(Regressor, EveryColumnByOtherMassProperties) {
     Eigen::FullPivLU<Eigen::MatrixXd> lu(pis);
     lu.setThreshold(1e-9);
     EXPECT_EQ(lu.rank(), model.parameter_count()) << kind_name(kind);
+  }
+}
+
+// The same geometry without any mass.
+Mechanism massless(Mechanism m) {
+  m.platform.mass = 0.0;
+  m.platform.inertia = Mat3::Zero();
+  for (ChainJointParameters& joint : m.chain) {
+    joint.mass = 0.0;
+    joint.inertia = Mat3::Zero();
+  }
+  for (LegParameters& leg : m.legs) {
+    for (AxialBodyParameters* body : {&leg.cylinder, &leg.piston, &leg.rod}) {
+      body->mass = 0.0;
+      body->inertia_transverse = 0.0;
+      body->inertia_axial = 0.0;
+    }
+    leg.slider_mass = 0.0;
+    if (leg.crank) *leg.crank = RigidBodyParameters{};
+  }
+  return m;
+}
+
+// The mass properties are the Model's: a workspace made for one model of a
+// geometry serves another of other masses, bodies with mass where it had
+// none and none where it had some, as a workspace made for it would.
+TEST(Regressor, MassPropertiesAreTheModelsNotTheWorkspaces) {
+  Random random(46);
+  for (const auto kind : kKinds) {
+    const Mechanism geometry = random.member(kind);
+    const Model none(massless(geometry));
+    const Model some(other_masses(random, geometry));
+    const testing::Motion motion = testing::random_motion(random, some);
+    for (const auto& [made_for, used_for] : {std::pair{&none, &some}, std::pair{&some, &none}}) {
+      Data shared(*made_for);
+      ASSERT_EQ(evaluate(*made_for, shared, motion.q0, motion.qd0, motion.qdd0), Status::ok);
+      ASSERT_EQ(evaluate(*used_for, shared, motion.q0, motion.qd0, motion.qdd0), Status::ok);
+      const Data own = testing::evaluated(*used_for, motion, 0.0);
+      EXPECT_EQ(shared.force, own.force) << kind_name(kind);
+      EXPECT_EQ(kinetic_energy(*used_for, shared), kinetic_energy(*used_for, own)) << kind_name(kind);
+      Data own_copy = own;
+      mass_matrix(*used_for, shared);
+      mass_matrix(*used_for, own_copy);
+      EXPECT_EQ(shared.mass_matrix, own_copy.mass_matrix) << kind_name(kind);
+      Reactions from_shared, from_own;
+      ASSERT_EQ(newton_euler(*used_for, shared, from_shared), Status::ok);
+      ASSERT_EQ(newton_euler(*used_for, own, from_own), Status::ok);
+      for (int i = 0; i < used_for->legs(); ++i) EXPECT_EQ(from_shared.ball_force[i], from_own.ball_force[i]);
+    }
+    // And the masses matter: the two models' forces differ.
+    EXPECT_GT((testing::evaluated(some, motion, 0.0).force - testing::evaluated(none, motion, 0.0).force)
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-3)
+        << kind_name(kind);
   }
 }
 

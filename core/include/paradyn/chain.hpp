@@ -25,21 +25,18 @@ struct Chain {
   static constexpr int kCapacity = N;
   using Values = Eigen::Matrix<double, N, 1>;
 
-  // Set once per chain, from the Model: the joints, and which terms of the
-  // recursion are exact zeros, left out (the massless crosses, joints that
-  // share their centre with the one before, centres of mass on the joint).
+  // Set once per chain, from the Model's geometry: the joints, and the
+  // joints that share their centre with the one before (a term of the
+  // recursion that is an exact zero, left out).
   std::array<JointType, N> joint_type{};
   std::array<bool, N> at_previous_origin{};  // origin[k] is origin[k - 1], whatever the pose
-  std::array<bool, N> massive{};             // mass[k] != 0
-  std::array<bool, N> rotational{};          // inertia[k] != 0
-  std::array<bool, N> com_at_origin{};       // com[k] is zero, whatever the pose
 
-  // Positions, set by positions().
+  // Positions, set by positions(): the bodies' and their mass
+  // distributions' (the masses are the Model's, ChainMasses).
   std::array<Vec3, N> axis;      // u_k
   std::array<Vec3, N> origin;    // A_k
-  std::array<double, N> mass{};  // m_k
-  std::array<Vec3, N> com;       // centre of mass - A_k
-  std::array<Mat3, N> inertia;   // about the centre of mass
+  std::array<Vec3, N> com;       // centre of mass - A_k, in base axes
+  std::array<Mat3, N> inertia;   // about the centre of mass, in base axes
 
   // Relative joint rates and accelerations: (omega10, omega21, v32) of the
   // paper for its active legs, (v10, omega21, omega32) for leg D.
@@ -71,6 +68,21 @@ struct Chain {
 
 using LegChain = Chain<kLegBodies>;
 using PassiveChain = Chain<kMaxCoordinates>;
+
+// A chain's masses and which of its bodies' terms in the recursion are
+// exact zeros, left out (the massless crosses, centres of mass on the
+// joint): Model data, the same at every pose, read by the dynamics stages.
+template <int N>
+struct ChainMasses {
+  std::array<double, N> mass{};              // m_k
+  std::array<bool, N> rotational{};          // the inertia of body k is not zero
+  std::array<bool, N> com_at_origin{};       // com[k] is zero, whatever the pose
+  bool massive(int k) const { return mass[k] != 0.0; }
+  bool massless(int k) const { return !massive(k) && !rotational[k]; }
+};
+
+using LegMasses = ChainMasses<kLegBodies>;
+using PassiveChainMasses = ChainMasses<kMaxCoordinates>;
 
 // omega_k = omega_{k-1} + omega_{k,k-1} u_k                        eq. (11)-(12)
 // v_k     = v_{k-1} + omega_{k-1} x r_{k,k-1} + v_{k,k-1} u_k        eq. (13)
@@ -181,7 +193,7 @@ void body_jacobian(const Chain<N>& c, int k, const Vec3& point, Eigen::Matrix<do
 // then generalized_force_k = u_k . M_k (revolute) or u_k . F_k (prismatic).
 // Needs chain_accelerations first.
 template <int Bodies, int N>
-void chain_wrenches(Chain<N>& c, const Vec3& gravity) {
+void chain_wrenches(Chain<N>& c, const ChainMasses<N>& masses, const Vec3& gravity) {
   Vec3 force = Vec3::Zero();
   Vec3 moment = Vec3::Zero();
   for (int k = Bodies - 1; k >= 0; --k) {
@@ -190,13 +202,13 @@ void chain_wrenches(Chain<N>& c, const Vec3& gravity) {
     const Vec3& r = c.com[k];
     const Vec3& omega = c.omega[k];
     const Mat3& inertia = c.inertia[k];
-    const bool offset = c.massive[k] && !c.com_at_origin[k];
+    const bool offset = masses.massive(k) && !masses.com_at_origin[k];
     Vec3 body_force = Vec3::Zero();
-    if (c.massive[k]) {
-      body_force = c.mass[k] * (point_acceleration(c, k, r) - gravity);
+    if (masses.massive(k)) {
+      body_force = masses.mass[k] * (point_acceleration(c, k, r) - gravity);
       force += body_force;
     }
-    if (c.rotational[k]) {
+    if (masses.rotational[k]) {
       Vec3 body_moment = inertia * c.epsilon[k] + omega.cross(inertia * omega);
       if (offset) body_moment += r.cross(body_force);
       moment += body_moment;

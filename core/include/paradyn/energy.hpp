@@ -8,7 +8,7 @@
 namespace paradyn {
 
 // sum over bodies of m v_C^2 / 2 + omega . J omega / 2. After velocities().
-double kinetic_energy(const Data& data);
+double kinetic_energy(const Model& model, const Data& data);
 
 // sum over bodies of m g z_C, zero at z = 0. After positions().
 double potential_energy(const Model& model, const Data& data);

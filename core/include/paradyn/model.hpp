@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "paradyn/chain.hpp"
 #include "paradyn/legs.hpp"
 #include "paradyn/mechanism.hpp"
 #include "paradyn/paper.hpp"
@@ -29,6 +30,7 @@ struct Leg {
   std::string name;
   LegType type;       // the kind's parameters: UpsLeg, PusLeg or RusLeg (legs.hpp)
   LegLayout layout;   // its bodies in its chain
+  LegMasses masses;   // their masses, and which of their terms are zeros
   Vec3 base = Vec3::Zero();        // UPS: the Hooke centre; PUS: the Hooke centre at zero stroke; RUS: on the motor axis
   Vec3 platform = Vec3::Zero();    // ball joint from G, platform axes
   Vec3 ball_axis = Vec3::UnitZ();  // platform axes, unit
@@ -73,6 +75,8 @@ class Model {
   // The platform alone, about G in base axes at home (the chain's last
   // body carries it too).
   const Body& platform() const { return platform_; }
+  // The passive chain's masses, and which of its bodies' terms are zeros.
+  const PassiveChainMasses& chain_masses() const { return chain_masses_; }
 
   // The singularity measure's characteristic length L_c: the rms distance
   // of the ball joints from G. `column_scale`: 1 for a prismatic
@@ -109,6 +113,7 @@ class Model {
   VecX home_;
   Vec3 platform_origin_ = Vec3::Zero();
   Body platform_;
+  PassiveChainMasses chain_masses_;
   double characteristic_length_ = 1.0;
   VecX column_scale_;
   double singularity_condition_ = 1e8;

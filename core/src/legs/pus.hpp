@@ -50,10 +50,10 @@ inline PusLeg resolve(const PusLeg&, const LegParameters& p, const std::string& 
 // The Hooke joint's first axis is fixed in the slider, which only translates.
 inline constexpr bool carrier_turns(const PusLeg&) { return false; }
 
-inline void zero_terms(const PusLeg& pus, LegChain& c) {
-  c.massive = {pus.slider_mass != 0.0, false, pus.rod.mass != 0.0};
-  c.rotational = {false, false, has_inertia(pus.rod)};
-  c.com_at_origin = {true, true, pus.rod.com == 0.0};
+// Its bodies' masses, and which of their terms in the chain's recursion are
+// exact zeros (chain.hpp).
+inline LegMasses masses(const PusLeg& pus) {
+  return {{pus.slider_mass, 0.0, pus.rod.mass}, {false, false, has_inertia(pus.rod)}, {true, true, pus.rod.com == 0.0}};
 }
 
 // eq. (9)-(10): where the rod of constant length l meets the slider's line,
@@ -96,9 +96,6 @@ inline void place_bodies(const PusLeg& pus, const Leg& leg, const Vec3& hooke_ce
   c.axis[0] = pus.slider_axis;
   c.axis[1] = leg.hooke_axis;
   c.axis[2] = second;
-  c.mass[0] = pus.slider_mass;
-  c.mass[1] = 0.0;
-  c.mass[2] = pus.rod.mass;
   c.com[0].setZero();
   c.com[1].setZero();
   c.com[2] = pus.rod.com * n;

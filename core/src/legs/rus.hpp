@@ -108,10 +108,12 @@ inline Vec3 home_axis(const RusLeg& rus, const std::string&, const Leg& leg, con
   return (ball - crank_tip_at(rus, leg.base, rus.cos_home, rus.sin_home)).normalized();
 }
 
-inline void zero_terms(const RusLeg& rus, LegChain& c) {
-  c.massive = {rus.crank_body.mass != 0.0, false, rus.rod.mass != 0.0};
-  c.rotational = {!rus.crank_body.inertia.isZero(0.0), false, has_inertia(rus.rod)};
-  c.com_at_origin = {rus.crank_body.com.isZero(0.0), true, rus.rod.com == 0.0};
+// Its bodies' masses, and which of their terms in the chain's recursion are
+// exact zeros (chain.hpp).
+inline LegMasses masses(const RusLeg& rus) {
+  return {{rus.crank_body.mass, 0.0, rus.rod.mass},
+          {!rus.crank_body.inertia.isZero(0.0), false, has_inertia(rus.rod)},
+          {rus.crank_body.com.isZero(0.0), true, rus.rod.com == 0.0}};
 }
 
 // The crank carries the Hooke joint: its first axis turns with the stroke.
@@ -142,13 +144,14 @@ inline void place_bodies(const RusLeg& rus, const Leg& leg, const Vec3& hooke_ce
   c.axis[0] = rus.motor_axis;
   c.axis[1].noalias() = carrier * leg.hooke_axis;
   c.axis[2] = second;
-  c.mass[0] = rus.crank_body.mass;
-  c.mass[1] = 0.0;
-  c.mass[2] = rus.rod.mass;
   c.com[0].noalias() = carrier * rus.crank_body.com;
   c.com[1].setZero();
   c.com[2] = rus.rod.com * n;
-  if (c.rotational[0]) c.inertia[0].noalias() = carrier * rus.crank_body.inertia * carrier.transpose();
+  if (leg.masses.rotational[0]) {
+    c.inertia[0].noalias() = carrier * rus.crank_body.inertia * carrier.transpose();
+  } else {
+    c.inertia[0].setZero();
+  }
   c.inertia[1].setZero();
   axial_inertia(rus.rod, n, c.inertia[2]);
 }

@@ -51,11 +51,12 @@ inline Vec3 home_axis(const UpsLeg&, const std::string&, const Leg&, const Vec3&
   return toward;
 }
 
-// Which terms of the chain's recursion are exact zeros (chain.hpp).
-inline void zero_terms(const UpsLeg& ups, LegChain& c) {
-  c.massive = {false, ups.cylinder.mass != 0.0, ups.piston.mass != 0.0};
-  c.rotational = {false, has_inertia(ups.cylinder), has_inertia(ups.piston)};
-  c.com_at_origin = {true, ups.cylinder.com == 0.0, ups.piston.com == 0.0};
+// Its bodies' masses, and which of their terms in the chain's recursion are
+// exact zeros (chain.hpp).
+inline LegMasses masses(const UpsLeg& ups) {
+  return {{0.0, ups.cylinder.mass, ups.piston.mass},
+          {false, has_inertia(ups.cylinder), has_inertia(ups.piston)},
+          {true, ups.cylinder.com == 0.0, ups.piston.com == 0.0}};
 }
 
 // The Hooke joint's first axis is fixed in the base.
@@ -83,9 +84,6 @@ inline void place_bodies(const UpsLeg& ups, const Leg& leg, const Vec3& hooke_ce
   c.axis[0] = leg.hooke_axis;
   c.axis[1] = second;
   c.axis[2] = n;
-  c.mass[0] = 0.0;
-  c.mass[1] = ups.cylinder.mass;
-  c.mass[2] = ups.piston.mass;
   c.com[0].setZero();
   c.com[1] = ups.cylinder.com * n;
   c.com[2] = ups.piston.com * n;
