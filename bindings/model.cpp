@@ -319,7 +319,7 @@ void bind_model(nb::module_& m) {
   m.attr("MAX_COORDINATES") = kMaxCoordinates;
   m.def("is_identifier", &is_identifier, "name"_a,
         "Whether name can name a coordinate or a leg: letters, digits and underscores, not starting with a digit.");
-  m.attr("SINGULARITY_CONDITION") = Mechanism().singularity_condition;
+  m.attr("SINGULARITY_CONDITION") = kSingularityCondition;
   m.def("validate_singularity_condition", &validate_singularity_condition, "value"_a,
         "Raises ValueError unless value can be limits.singularity_condition (above 1).");
   std::vector<std::string> kinds;

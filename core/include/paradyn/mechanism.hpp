@@ -95,7 +95,7 @@ struct Mechanism {
   std::vector<ChainJointParameters> chain;  // from the base; 1 to 6 joints
   std::vector<LegParameters> legs;          // as many as chain joints
   // Above this singularity measure (docs/method.md) a pose is singular.
-  double singularity_condition = 1e8;
+  double singularity_condition = kSingularityCondition;
 };
 
 }  // namespace paradyn

@@ -116,7 +116,7 @@ class Model {
   PassiveChainMasses chain_masses_;
   double characteristic_length_ = 1.0;
   VecX column_scale_;
-  double singularity_condition_ = 1e8;
+  double singularity_condition_ = kSingularityCondition;
   bool has_friction_ = false;
   std::vector<InertialGroup> inertial_groups_;
   std::vector<std::string> parameter_names_;

@@ -42,7 +42,7 @@ struct Parameters {
 
   FrictionParameters friction;  // of each active leg's actuator: friction.viscous...
 
-  double singularity_condition = 1e8;  // limits.singularity_condition
+  double singularity_condition = kSingularityCondition;  // limits.singularity_condition
 };
 
 // The paper's parameters checked, every default resolved, with the constant

@@ -19,6 +19,10 @@ using Mat3 = Eigen::Matrix3d;
 inline constexpr int kMaxCoordinates = 6;
 inline constexpr int kMaxLegs = kMaxCoordinates;
 
+// The singularity measure above which a pose is singular, unless
+// limits.singularity_condition says otherwise (docs/method.md).
+inline constexpr double kSingularityCondition = 1e8;
+
 using VecX = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxCoordinates, 1>;
 using MatX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCoordinates, kMaxCoordinates>;
 using Mat3X = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxCoordinates>;
