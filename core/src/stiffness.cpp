@@ -46,22 +46,23 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 
-template <int K>
+// In the k x k matrices of at most kMaxCoordinates rows (no allocation):
+// one instantiation of the eigensolver, not one per k, which would take
+// most of the core's compile time for a step no loop is bound by.
 Status solve(const Data& data, Vibration& vibration) {
-  using MatK = Eigen::Matrix<double, K, K>;
-  const auto J = fixed<K, K>(data.jacobian);
-  const MatK stiffness = J.transpose() * fixed<K, 1>(vibration.leg_stiffness).asDiagonal() * J;
-  fixed<K, K>(vibration.stiffness) = 0.5 * (stiffness + stiffness.transpose());  // exactly symmetric
-  const MatK mass = fixed<K, K>(data.mass_matrix);
-  if (Eigen::LLT<MatK>(mass).info() != Eigen::Success) return Status::singular_mass_matrix;
+  const MatX& J = data.jacobian;
+  const MatX stiffness = J.transpose() * vibration.leg_stiffness.asDiagonal() * J;
+  vibration.stiffness = 0.5 * (stiffness + stiffness.transpose());  // exactly symmetric
+  const MatX& mass = data.mass_matrix;
+  if (Eigen::LLT<MatX>(mass).info() != Eigen::Success) return Status::singular_mass_matrix;
   // K v = omega^2 M v; Eigen scales each v so that v^T M v = 1.
-  const Eigen::GeneralizedSelfAdjointEigenSolver<MatK> eigen(fixed<K, K>(vibration.stiffness), mass);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<MatX> eigen(vibration.stiffness, mass);
   if (eigen.info() != Eigen::Success) return Status::non_finite_result;
-  for (int j = 0; j < K; ++j) {
+  for (Eigen::Index j = 0; j < mass.rows(); ++j) {
     // K is positive semi-definite: a negative omega^2 is rounding, of a mode the legs do not hold.
     vibration.frequency(j) = std::sqrt(std::max(eigen.eigenvalues()(j), 0.0)) / kTwoPi;
   }
-  fixed<K, K>(vibration.modes) = eigen.eigenvectors();
+  vibration.modes = eigen.eigenvectors();
   if (!vibration.frequency.allFinite() || !vibration.modes.allFinite()) return Status::non_finite_result;
   return Status::ok;
 }
@@ -77,7 +78,7 @@ Status natural_frequencies(const Model& model, Data& data, const Hydraulics& hyd
       return Status::outside_stroke;
     }
   }
-  return with_coordinates(k, [&](auto K) { return solve<decltype(K)::value>(data, vibration); });
+  return solve(data, vibration);
 }
 
 }  // namespace paradyn
