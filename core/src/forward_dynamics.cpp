@@ -20,17 +20,22 @@ double smoothed_friction(const Model& model, const Data& data, int i) {
 
 namespace {
 
-template <int K>
+// qdd = M^-1 (J^T f - h) in `Matrix`, k x k: fixed-size up to three
+// coordinates, where unrolling pays; above, in the matrices of at most
+// kMaxCoordinates rows (no allocation), as fast there and one instantiation
+// of the factorisation instead of three, which took a fifth of the core's
+// compile time.
+template <typename Matrix>
 Status solve(const Model& model, const Data& data, VectorRef force, VecX& qdd) {
-  using VecK = Eigen::Matrix<double, K, 1>;
-  const Eigen::LLT<Eigen::Matrix<double, K, K>> cholesky(fixed<K, K>(data.mass_matrix));
+  using Vector = Eigen::Matrix<double, Matrix::RowsAtCompileTime, 1, 0, Matrix::MaxRowsAtCompileTime, 1>;
+  const Eigen::LLT<Matrix> cholesky(data.mass_matrix);
   if (cholesky.info() != Eigen::Success) return Status::singular_mass_matrix;
   // What reaches the bodies: the actuator forces less their friction, its
   // sign smoothed so that the motion stays continuous through rest.
-  VecK driving = fixed<K, 1>(force);
-  for (int i = 0; i < K; ++i) driving(i) -= smoothed_friction(model, data, i);  // x - 0 is x, bit for bit
-  const VecK generalized = fixed<K, K>(data.jacobian).transpose() * driving - fixed<K, 1>(data.bias_force);
-  const VecK result = cholesky.solve(generalized);
+  Vector driving = force;
+  for (int i = 0; i < model.legs(); ++i) driving(i) -= smoothed_friction(model, data, i);  // x - 0 is x, bit for bit
+  const Vector generalized = Matrix(data.jacobian).transpose() * driving - Vector(data.bias_force);
+  const Vector result = cholesky.solve(generalized);
   if (!result.allFinite()) return Status::non_finite_result;
   qdd = result;
   return Status::ok;
@@ -46,8 +51,12 @@ Status forward_dynamics(const Model& model, Data& data, VectorRef q, VectorRef q
   if (status != Status::ok) return status;
   bias_force(model, data);
   mass_matrix(model, data);
-  return with_coordinates(model.coordinates(),
-                          [&](auto K) { return solve<decltype(K)::value>(model, data, force, qdd); });
+  switch (model.coordinates()) {
+    case 1: return solve<Eigen::Matrix<double, 1, 1>>(model, data, force, qdd);
+    case 2: return solve<Eigen::Matrix2d>(model, data, force, qdd);
+    case 3: return solve<Eigen::Matrix3d>(model, data, force, qdd);
+    default: return solve<MatX>(model, data, force, qdd);
+  }
 }
 
 }  // namespace paradyn
