@@ -31,9 +31,9 @@ set(PARADYN_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 set(PARADYN_CMEEL_EIGEN ON CACHE BOOL "" FORCE)
 add_subdirectory(core)
 
-# NOMINSIZE: the batch loop runs in the bindings; -Os, nanobind's default,
-# slows it. Each build has its own nanobind domain, so that all can be loaded
-# in one process.
+# NOMINSIZE: the bindings take the build's optimisation level, as the core
+# does, not nanobind's default -Os. Each build has its own nanobind domain,
+# so that all can be loaded in one process.
 function(paradyn_add_extension name core)
   nanobind_add_module(${name} NB_STATIC NOMINSIZE NB_DOMAIN ${name}
                       bindings/paradyn_core.cpp bindings/model.cpp bindings/inverse_model.cpp
