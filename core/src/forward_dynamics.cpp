@@ -28,13 +28,14 @@ namespace {
 template <typename Matrix>
 Status solve(const Model& model, const Data& data, VectorRef force, VecX& qdd) {
   using Vector = Eigen::Matrix<double, Matrix::RowsAtCompileTime, 1, 0, Matrix::MaxRowsAtCompileTime, 1>;
-  const Eigen::LLT<Matrix> cholesky(data.mass_matrix);
+  const Eigen::LLT<Matrix> cholesky(Matrix(data.mass_matrix));
   if (cholesky.info() != Eigen::Success) return Status::singular_mass_matrix;
   // What reaches the bodies: the actuator forces less their friction, its
   // sign smoothed so that the motion stays continuous through rest.
   Vector driving = force;
   for (int i = 0; i < model.legs(); ++i) driving(i) -= smoothed_friction(model, data, i);  // x - 0 is x, bit for bit
-  const Vector generalized = Matrix(data.jacobian).transpose() * driving - Vector(data.bias_force);
+  // Coefficient by coefficient, as a fixed-size product (not a matrix-vector kernel).
+  const Vector generalized = Matrix(data.jacobian).transpose().lazyProduct(driving) - Vector(data.bias_force);
   const Vector result = cholesky.solve(generalized);
   if (!result.allFinite()) return Status::non_finite_result;
   qdd = result;
