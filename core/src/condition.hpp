@@ -10,14 +10,16 @@
 
 namespace paradyn::detail {
 
-// ||A D||_F ||D^-1 A^-1||_F / K for A (K x K), its inverse and the column
-// scales D: 1 for an isotropic matrix, infinite for a singular one (and for
-// an inverse that overflowed or is not finite).
-template <typename Matrix, typename Inverse, typename Scale>
-double scaled_condition(const Matrix& a, const Inverse& a_inverse, const Scale& scale) {
+// ||A D||_F ||D^-1 A^-1||_F / K for A (K x K), its inverse, the column
+// scales D and their inverses (a leg's, computed once with its model): 1 for
+// an isotropic matrix, infinite for a singular one (and for an inverse that
+// overflowed or is not finite).
+template <typename Matrix, typename Inverse, typename Scale, typename ScaleInverse>
+double scaled_condition(const Matrix& a, const Inverse& a_inverse, const Scale& scale,
+                        const ScaleInverse& scale_inverse) {
   constexpr int K = Matrix::RowsAtCompileTime;
   const double norm = (a * scale.asDiagonal()).norm();
-  const double inverse_norm = (scale.cwiseInverse().asDiagonal() * a_inverse).norm();
+  const double inverse_norm = (scale_inverse.asDiagonal() * a_inverse).norm();
   const double kappa = norm * inverse_norm / K;
   return kappa <= std::numeric_limits<double>::max() ? kappa : std::numeric_limits<double>::infinity();
 }

@@ -62,7 +62,9 @@ Status velocities_k(const Model& model, Data& data, VectorRef qd) {
 
   // The singularity measure: J with its revolute columns over L_c, and each
   // leg's eq. (14) matrix by its kind.
-  data.jacobian_condition = detail::scaled_condition(jacobian, jacobian_inverse, fixed<K, 1>(model.column_scale()));
+  const auto column_scale = fixed<K, 1>(model.column_scale());
+  data.jacobian_condition =
+      detail::scaled_condition(jacobian, jacobian_inverse, column_scale, column_scale.cwiseInverse());
   for (int i = 0; i < K; ++i) {
     data.leg_condition(i) =
         legs::visit(model.leg(i), [&](const auto& kind) { return legs::leg_condition(kind, data, i); });

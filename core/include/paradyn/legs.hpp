@@ -50,6 +50,8 @@ struct PusLeg {
   Vec3 slider_axis = Vec3::UnitZ();
   double rod_length = 0.0;
   double branch = 1.0;
+  // The eq. (14) matrix's column scales for its singularity measure, and their inverses.
+  Vec3 condition_scale = Vec3::Ones(), condition_scale_inverse = Vec3::Ones();
   double slider_mass = 0.0;
   AxialBody rod;  // com from the Hooke centre
 };
@@ -70,6 +72,7 @@ struct RusLeg {
   Vec3 crank_tangent = Vec3::UnitZ();
   double rod_length = 0.0;
   double branch = 1.0;
+  Vec3 condition_scale = Vec3::Ones(), condition_scale_inverse = Vec3::Ones();  // as PusLeg's
   double home_stroke = 0.0, cos_home = 1.0, sin_home = 0.0;
   Body crank_body;  // com from base, at home
   AxialBody rod;    // com from the Hooke centre

@@ -36,6 +36,9 @@ inline PusLeg resolve(const PusLeg&, const LegParameters& p, const std::string& 
   pus.slider_axis = validation::unit_vector(key + ".axis", *p.axis);
   pus.rod_length = p.rod_length.value_or(home_length);
   validation::require_positive(key + ".rod_length", pus.rod_length);
+  // Its revolute columns over the rod's length: the slider, the cross, the rod.
+  pus.condition_scale = Vec3(1.0, 1.0 / pus.rod_length, 1.0 / pus.rod_length);
+  pus.condition_scale_inverse = pus.condition_scale.cwiseInverse();
   const double along = pus.slider_axis.dot(home_axis);
   if (!(std::abs(along) > 1e-9)) {
     reject(key, "has its rod perpendicular to its slider at home: the slider cannot move the platform there");
@@ -114,8 +117,8 @@ inline LegInertialBodies inertial_bodies(const PusLeg& pus) {
 
 // The eq. (14) matrix with its revolute columns over the rod's length.
 inline double leg_condition(const PusLeg& pus, const Data& data, int i) {
-  const Vec3 scale(1.0, 1.0 / pus.rod_length, 1.0 / pus.rod_length);  // the slider, the cross, the rod
-  return detail::scaled_condition(data.leg_system[i], data.leg_system_inverse[i], scale);
+  return detail::scaled_condition(data.leg_system[i], data.leg_system_inverse[i], pus.condition_scale,
+                                  pus.condition_scale_inverse);
 }
 
 // Singular with the rod along the Hooke joint's first axis (sin psi = 0) or

@@ -82,6 +82,9 @@ inline RusLeg resolve(const RusLeg&, const LegParameters& p, const std::string& 
   rus.branch = along > 0.0 ? 1.0 : -1.0;  // the root that is zero at home
   rus.rod_length = p.rod_length.value_or(home_distance);
   validation::require_positive(key + ".rod_length", rus.rod_length);
+  // The crank's column over the crank's radius, the Hooke joint's over the rod's length.
+  rus.condition_scale = Vec3(1.0 / rus.crank_radius, 1.0 / rus.rod_length, 1.0 / rus.rod_length);
+  rus.condition_scale_inverse = rus.condition_scale.cwiseInverse();
   if (p.rod_length && !crank_angle(rus, p.base, ball, rus.cos_home, rus.sin_home)) {
     reject(key + ".rod_length", "cannot reach the ball joint from the crank tip's circle at home", rus.rod_length);
   }
@@ -169,8 +172,8 @@ inline LegInertialBodies inertial_bodies(const RusLeg& rus) {
 // the Hooke joint's over the rod's length: its part along n is then the
 // cosine between the rod and the crank tip's path.
 inline double leg_condition(const RusLeg& rus, const Data& data, int i) {
-  const Vec3 scale(1.0 / rus.crank_radius, 1.0 / rus.rod_length, 1.0 / rus.rod_length);
-  return detail::scaled_condition(data.leg_system[i], data.leg_system_inverse[i], scale);
+  return detail::scaled_condition(data.leg_system[i], data.leg_system_inverse[i], rus.condition_scale,
+                                  rus.condition_scale_inverse);
 }
 
 // Singular with the rod along the Hooke joint's first axis (sin psi = 0) or
