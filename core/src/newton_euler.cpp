@@ -110,8 +110,9 @@ Status newton_euler_k(const Model& model, const Data& data, Reactions& out) {
 // reaction (force, moment about its reference point) from the body before,
 // that (at the next reference point) of the body after, and extra point forces.
 template <int N, typename Extra>
-double body_residual(const Chain<N>& c, const ChainMasses<N>& masses, int k, const Vec3& gravity, const Vec3& force, const Vec3& moment,
-                     const Vec3* next_force, const Vec3* next_moment, const Vec3& next_origin, Extra extra) {
+double body_residual(const Chain<N>& c, const ChainMasses<N>& masses, int k, const Vec3& gravity, const Vec3& force,
+                     const Vec3& moment, const Vec3* next_force, const Vec3* next_moment, const Vec3& next_origin,
+                     Extra extra) {
   const Wrench w = effective_wrench(c, masses, k, gravity);
   const Vec3 C = c.origin[k] + c.com[k];
   Vec3 sum_force = force - w.force;
@@ -140,6 +141,7 @@ double newton_euler_residual(const Model& model, const Data& data, const Reactio
   const int k = model.coordinates();
   for (int i = 0; i < k; ++i) {
     const LegChain& c = data.leg[i];
+    const LegMasses& masses = model.leg(i).masses;
     for (int m = 0; m < kLegBodies; ++m) {
       const bool last = m + 1 == kLegBodies;
       const auto ball = [&](const Vec3& C, Vec3& force, Vec3& moment) {
@@ -147,14 +149,15 @@ double newton_euler_residual(const Model& model, const Data& data, const Reactio
         moment -= (data.ball_joint[i] - C).cross(r.ball_force[i]);
       };
       const double residual =
-          last ? body_residual(c, model.leg(i).masses, m, gravity, r.leg_joint_force[i][m], r.leg_joint_moment[i][m], nullptr, nullptr,
-                               Vec3::Zero(), ball)
-               : body_residual(c, model.leg(i).masses, m, gravity, r.leg_joint_force[i][m], r.leg_joint_moment[i][m],
+          last ? body_residual(c, masses, m, gravity, r.leg_joint_force[i][m], r.leg_joint_moment[i][m], nullptr,
+                               nullptr, Vec3::Zero(), ball)
+               : body_residual(c, masses, m, gravity, r.leg_joint_force[i][m], r.leg_joint_moment[i][m],
                                &r.leg_joint_force[i][m + 1], &r.leg_joint_moment[i][m + 1], c.origin[m + 1], none);
       worst = std::max(worst, residual);
     }
   }
   const PassiveChain& chain = data.chain;
+  const PassiveChainMasses& masses = model.chain_masses();
   for (int j = 0; j < k; ++j) {
     const bool last = j + 1 == k;
     const auto balls = [&](const Vec3& C, Vec3& force, Vec3& moment) {
@@ -164,9 +167,9 @@ double newton_euler_residual(const Model& model, const Data& data, const Reactio
       }
     };
     const double residual =
-        last ? body_residual(chain, model.chain_masses(), j, gravity, r.chain_joint_force[j], r.chain_joint_moment[j], nullptr, nullptr,
-                             Vec3::Zero(), balls)
-             : body_residual(chain, model.chain_masses(), j, gravity, r.chain_joint_force[j], r.chain_joint_moment[j],
+        last ? body_residual(chain, masses, j, gravity, r.chain_joint_force[j], r.chain_joint_moment[j], nullptr,
+                             nullptr, Vec3::Zero(), balls)
+             : body_residual(chain, masses, j, gravity, r.chain_joint_force[j], r.chain_joint_moment[j],
                              &r.chain_joint_force[j + 1], &r.chain_joint_moment[j + 1], chain.origin[j + 1], none);
     worst = std::max(worst, residual);
   }
