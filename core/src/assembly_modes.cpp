@@ -56,7 +56,7 @@ Test krawczyk(const Problem<K>& p, Box<K>& x, IJacobian<K>& jacobian) {
   std::array<double, K> m_value, f_value;
   std::array<std::array<double, K>, K> j_value;
   for (int k = 0; k < K; ++k) m_value[k] = x[k].mid();
-  for (int k = 0; k < K; ++k) m[k] = point(m_value[k]);
+  for (int k = 0; k < K; ++k) m[k] = Interval(m_value[k]);
   leg_conditions<K, Interval>(p, m, fm, nullptr);
   leg_conditions<K, double>(p, m_value, f_value, &j_value);
   Eigen::Matrix<double, K, K> j_mid;
@@ -71,7 +71,7 @@ Test krawczyk(const Problem<K>& p, Box<K>& x, IJacobian<K>& jacobian) {
     Interval k = m[r];
     for (int j = 0; j < K; ++j) k = k - y(r, j) * fm[j];
     for (int c = 0; c < K; ++c) {
-      Interval row = point(r == c ? 1.0 : 0.0);
+      Interval row(r == c ? 1.0 : 0.0);
       for (int j = 0; j < K; ++j) row = row - y(r, j) * jacobian[j][c];
       k = k + row * (x[c] - m[c]);
     }
@@ -112,7 +112,7 @@ double distance(const Problem<K>& p, const VecX& a, const VecX& b) {
   double sum = 0.0;
   for (int k = 0; k < K; ++k) {
     const double d = a(k) - b(k);
-    sum += p.joint[k].revolute ? std::abs(wrap_angle(d)) : std::abs(d) * p.scale[k];
+    sum += p.revolute[k] ? std::abs(wrap_angle(d)) : std::abs(d) * p.scale[k];
   }
   return sum;
 }
@@ -188,7 +188,7 @@ class Search {
   bool within(const Box<K>& x, const VecX& q) const {
     for (int k = 0; k < K; ++k) {
       const double d = q(k) - x[k].mid();
-      const double apart = problem_.joint[k].revolute ? std::abs(wrap_angle(d)) : std::abs(d);
+      const double apart = problem_.revolute[k] ? std::abs(wrap_angle(d)) : std::abs(d);
       if (!(apart * problem_.scale[k] <= 0.5 * x[k].width() * problem_.scale[k] + 1e-12)) return false;
     }
     return true;
@@ -249,8 +249,8 @@ void search(const Model& model, Data& data, const VecX& strokes, double reach, A
   Box<K> domain;
   for (int j = 0; j < K; ++j) {
     const double home = model.joint(j).home;
-    domain[j] = p.joint[j].revolute ? Interval{-pi + kSeam, pi + kSeam}
-                                    : Interval{interval::down(home - reach), interval::up(home + reach)};
+    domain[j] = p.revolute[j] ? Interval{-pi + kSeam, pi + kSeam}
+                            : Interval{interval::down(home - reach), interval::up(home + reach)};
   }
   Search<K> s(model, data, strokes, p, out, options);
   out.exhausted = s.run(domain);

@@ -14,6 +14,8 @@
 #include <cstring>
 #include <limits>
 
+#include <Eigen/Core>
+
 namespace paradyn::interval {
 
 // Bounds smaller than this in magnitude are rounded out to it: it keeps
@@ -37,24 +39,51 @@ struct Interval {
   double lo = 0.0;
   double hi = 0.0;
 
-  static Interval point(double x) { return {x, x}; }
+  Interval() = default;
+  // A double is an exact real: the core's templated stages lift the model's
+  // constants to their scalar, and a constant's products are then enclosed.
+  Interval(double x) : lo(x), hi(x) {}  // NOLINT(google-explicit-constructor)
+  Interval(double lo_, double hi_) : lo(lo_), hi(hi_) {}
+
   double mid() const { return 0.5 * (lo + hi); }
   double width() const { return hi - lo; }
   double magnitude() const { return std::max(std::abs(lo), std::abs(hi)); }
   bool contains(double x) const { return lo <= x && x <= hi; }
 };
 
-inline Interval operator+(Interval a, Interval b) { return {down(a.lo + b.lo), up(a.hi + b.hi)}; }
-inline Interval operator-(Interval a, Interval b) { return {down(a.lo - b.hi), up(a.hi - b.lo)}; }
+// A point zero: an exact term or factor of the templated stages (a base
+// axis's components, a rotation's entries that are zero at every angle).
+inline bool is_zero(Interval a) { return a.lo == 0.0 && a.hi == 0.0; }
+
+inline Interval operator+(Interval a, Interval b) {
+  if (is_zero(b)) return a;  // exact, as the sum is
+  if (is_zero(a)) return b;
+  return {down(a.lo + b.lo), up(a.hi + b.hi)};
+}
+inline Interval operator-(Interval a, Interval b) {
+  if (is_zero(b)) return a;
+  return {down(a.lo - b.hi), up(a.hi - b.lo)};
+}
+
+inline Interval operator-(Interval a) { return {-a.hi, -a.lo}; }
+
+inline Interval operator*(double k, Interval a) {
+  if (k == 1.0) return a;  // exact, as the product is
+  return k >= 0.0 ? Interval{down(k * a.lo), up(k * a.hi)} : Interval{down(k * a.hi), up(k * a.lo)};
+}
 
 inline Interval operator*(Interval a, Interval b) {
+  // A point factor (most are: the model's constants) takes two products,
+  // and a zero or a one none: the product is exact.
+  if (a.lo == a.hi) return is_zero(a) ? Interval() : a.lo * b;
+  if (b.lo == b.hi) return is_zero(b) ? Interval() : b.lo * a;
   const double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
   return {down(*std::min_element(p, p + 4)), up(*std::max_element(p, p + 4))};
 }
 
-inline Interval operator*(double k, Interval a) {
-  return k >= 0.0 ? Interval{down(k * a.lo), up(k * a.hi)} : Interval{down(k * a.hi), up(k * a.lo)};
-}
+inline Interval& operator+=(Interval& a, Interval b) { return a = a + b; }
+inline Interval& operator-=(Interval& a, Interval b) { return a = a - b; }
+inline Interval& operator*=(Interval& a, Interval b) { return a = a * b; }
 
 // x^2, tighter than x * x: both factors are the same number.
 inline Interval sqr(Interval a) {
@@ -91,3 +120,22 @@ inline Interval sin(Interval a) {
 }
 
 }  // namespace paradyn::interval
+
+// Intervals as an Eigen scalar, for the stages templated on theirs: no
+// vectorisation, and only the arithmetic above.
+template <>
+struct Eigen::NumTraits<paradyn::interval::Interval> : Eigen::GenericNumTraits<paradyn::interval::Interval> {
+  using Real = paradyn::interval::Interval;
+  using NonInteger = Real;
+  using Literal = Real;
+  using Nested = Real;
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 0,
+    ReadCost = 2,
+    AddCost = 4,
+    MulCost = 8,
+  };
+};

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <limits>
 
+#include "chain_pose.hpp"
 #include "fast_atan2.hpp"
 #include "rotation.hpp"
 #include "legs/dispatch.hpp"
@@ -15,42 +16,26 @@ constexpr double kDegenerateLength = 1e-9;
 using detail::rotation;
 
 // eq. (6)-(8) generalised: the passive chain's pose by the product of
-// exponentials, T_j = T_{j-1} exp(S_j (q_j - h_j)); joint j's axis and point
-// move with the bodies before it. The platform is fixed to the last body.
+// exponentials (chain_pose.hpp), and its bodies' mass distributions.
 template <int K>
 void place_chain(const Model& model, Data& data, const Eigen::Matrix<double, K, 1>& q) {
   PassiveChain& c = data.chain;
-  Mat3 R = Mat3::Identity();  // T_{j-1} = (R, t)
-  Vec3 t = Vec3::Zero();
-  bool turned = false;        // R is not the identity (skips products by it)
-  for (int j = 0; j < K; ++j) {
-    const ChainJoint& joint = model.joint(j);
-    const double angle = q(j) - joint.home;
-    const Vec3 axis = turned ? Vec3(R * joint.axis) : joint.axis;
-    const Vec3 point = turned ? Vec3(R * joint.point + t) : Vec3(joint.point + t);
-    if (joint.type == JointType::revolute) {
-      Mat3 turn;
-      rotation(joint.axis, std::cos(angle), std::sin(angle), turn);
-      R = turned ? Mat3(R * turn) : turn;
-      turned = true;
-      t = point - R * joint.point;  // the axis's points stay put
-      c.origin[j] = point;
-    } else {
-      t += angle * axis;
-      c.origin[j] = point + angle * axis;
-    }
+  const auto at = [&](int j, const detail::ChainFrame<double>& frame, const Vec3& axis, const Vec3& origin) {
     c.axis[j] = axis;
+    c.origin[j] = origin;
+    const Mat3& R = frame.rotation;
     data.chain_rotation[j] = R;
-    const Body& body = joint.body;
+    const Body& body = model.joint(j).body;
     c.com[j].noalias() = R * body.com;
     if (model.chain_masses().rotational[j]) {
       c.inertia[j].noalias() = R * body.inertia * R.transpose();
     } else {
       c.inertia[j].setZero();
     }
-  }
-  data.platform_rotation = R;
-  data.platform_position = R * model.platform_origin() + t;
+  };
+  const detail::ChainFrame<double> platform = detail::chain_pose<double, K>(model, q, at);
+  data.platform_rotation = platform.rotation;
+  data.platform_position = platform(model.platform_origin());
 }
 
 // eq. (9)-(10): leg i's loop closes on the platform's ball joint, which

@@ -1,22 +1,38 @@
-// Rot(axis, angle) from the angle's cosine and sine, for positions() and the
-// kinds whose bodies turn (a RUS crank). Internal to the core.
+// Rot(axis, angle) from the angle's cosine and sine, for positions(), the
+// kinds whose bodies turn (a RUS crank) and the assembly search's
+// intervals. Internal to the core.
 #pragma once
+
+#include <type_traits>
 
 #include "paradyn/types.hpp"
 
 namespace paradyn::detail {
 
-// Rodrigues: c 1 + s [axis]x + (1 - c) axis axis^T, written in place.
-inline void rotation(const Vec3& axis, double c, double s, Mat3& r) {
-  const Vec3 sin_axis = s * axis;
-  const Vec3 cos1_axis = (1.0 - c) * axis;
-  r(0, 1) = cos1_axis(0) * axis(1) - sin_axis(2);
-  r(1, 0) = cos1_axis(0) * axis(1) + sin_axis(2);
-  r(0, 2) = cos1_axis(0) * axis(2) + sin_axis(1);
-  r(2, 0) = cos1_axis(0) * axis(2) - sin_axis(1);
-  r(1, 2) = cos1_axis(1) * axis(2) - sin_axis(0);
-  r(2, 1) = cos1_axis(1) * axis(2) + sin_axis(0);
-  r.diagonal() = cos1_axis.cwiseProduct(axis).array() + c;
+// Rodrigues, c 1 + s [axis]x + (1 - c) axis axis^T, written in place: a_k
+// a_l (1 - c) -+ a_m s off the diagonal. On it, for doubles a_k^2 (1 - c) +
+// c, from the products the other entries share; for any other scalar
+// a_k^2 + (1 - a_k^2) c, with c once, so that an interval's entry is as
+// tight as its product allows (exactly 1 along a base axis).
+template <typename S>
+EIGEN_STRONG_INLINE void rotation(const Vec3& axis, S c, S s, Mat3Of<S>& r) {
+  const auto& a = axis.cast<S>();  // axis itself for doubles
+  const Vec3Of<S> sin_axis = s * a;
+  const Vec3Of<S> cos1_axis = (S(1.0) - c) * a;
+  r(0, 1) = cos1_axis(0) * a(1) - sin_axis(2);
+  r(1, 0) = cos1_axis(0) * a(1) + sin_axis(2);
+  r(0, 2) = cos1_axis(0) * a(2) + sin_axis(1);
+  r(2, 0) = cos1_axis(0) * a(2) - sin_axis(1);
+  r(1, 2) = cos1_axis(1) * a(2) - sin_axis(0);
+  r(2, 1) = cos1_axis(1) * a(2) + sin_axis(0);
+  if constexpr (std::is_same_v<S, double>) {
+    r.diagonal() = cos1_axis.cwiseProduct(a).array() + c;
+  } else {
+    for (int k = 0; k < 3; ++k) {
+      const S along = a(k) * a(k);
+      r(k, k) = along + (S(1.0) - along) * c;
+    }
+  }
 }
 
 }  // namespace paradyn::detail

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../src/chain_pose.hpp"
 #include "../src/interval.hpp"
 #include "singular_pose.hpp"
 #include "testing.hpp"
@@ -55,6 +56,11 @@ TEST(Interval, EnclosuresHoldEverySampledValue) {
       EXPECT_TRUE(inside(x + y, a + b));
       EXPECT_TRUE(inside(x - y, a - b));
       EXPECT_TRUE(inside(x * y, a * b));
+      EXPECT_TRUE(inside(x * y, Interval(x) * b));  // a point factor
+      EXPECT_TRUE(inside(x * y, a * Interval(y)));
+      EXPECT_TRUE(inside(y, Interval(1.0) * b));
+      EXPECT_TRUE(inside(x + y, Interval(x) + b));
+      EXPECT_TRUE(inside(x - y, a - Interval(y)));
       EXPECT_TRUE(inside(-1.5 * x, -1.5 * a));
       EXPECT_TRUE(inside(x * x, interval::sqr(a)));
       EXPECT_TRUE(inside(std::sin(x), interval::sin(a)));
@@ -68,11 +74,73 @@ TEST(Interval, EnclosuresHoldEverySampledValue) {
   EXPECT_EQ(interval::sin(Interval{1.5, 1.7}).hi, 1.0);
   EXPECT_EQ(interval::sin(Interval{-pi / 2 - 0.1, -1.5}).lo, -1.0);
   EXPECT_LT(interval::sin(Interval{0.1, 0.2}).hi, 0.2);
+  // Exact zeros stay exact: a base axis's zero components add nothing.
+  EXPECT_EQ((Interval(0.0) * Interval{1.0, 2.0}).hi, 0.0);
+  EXPECT_EQ((Interval{1.0, 2.0} + Interval(0.0)).hi, 2.0);
   // Rounding is outward, and never into subnormal numbers.
   EXPECT_LT(interval::down(1.0), 1.0);
   EXPECT_GT(interval::up(-1.0), -1.0);
   EXPECT_EQ(interval::up(0.0), interval::kTiny);
   EXPECT_EQ(interval::down(0.0), -interval::kTiny);
+}
+
+// The chain's pose is one template for both scalars: compiled for
+// intervals over a box of coordinates, it encloses positions()' pose (the
+// doubles) at every point of the box, for every kind of member.
+template <int K>
+void expect_chain_pose_enclosed(const Model& model, Random& random) {
+  using interval::Interval;
+  const VecX home = model.home();
+  std::array<Interval, K> box;
+  for (int j = 0; j < K; ++j) {
+    const double width = model.joint(j).type == JointType::revolute ? 0.05 : 0.05 * model.characteristic_length();
+    const double centre = home(j) + random.uniform(-1, 1) * width;
+    box[j] = {centre - width, centre + width};
+  }
+  std::array<Vec3Of<Interval>, K> axis, origin;
+  std::array<Mat3Of<Interval>, K> rotation;
+  const auto at = [&](int j, const detail::ChainFrame<Interval>& frame, const Vec3Of<Interval>& u,
+                      const Vec3Of<Interval>& a) {
+    axis[j] = u;
+    origin[j] = a;
+    rotation[j] = frame.rotation;
+  };
+  const detail::ChainFrame<Interval> platform = detail::chain_pose<Interval, K>(model, box, at);
+  const Vec3Of<Interval> platform_position = platform(model.platform_origin());
+  const auto inside = [](const auto& value, const auto& enclosure) {
+    for (int k = 0; k < value.size(); ++k) {
+      if (!enclosure(k).contains(value(k))) return false;
+    }
+    return true;
+  };
+  Data data(model);
+  for (int sample = 0; sample < 20; ++sample) {
+    VecX q(K);
+    for (int j = 0; j < K; ++j) q(j) = std::clamp(random.uniform(box[j].lo, box[j].hi), box[j].lo, box[j].hi);
+    positions(model, data, q);  // the chain is placed before any leg's status
+    for (int j = 0; j < K; ++j) {
+      EXPECT_TRUE(inside(data.chain.axis[j], axis[j])) << "joint " << j;
+      EXPECT_TRUE(inside(data.chain.origin[j], origin[j])) << "joint " << j;
+      EXPECT_TRUE(inside(data.chain_rotation[j].reshaped(), rotation[j].reshaped())) << "joint " << j;
+    }
+    EXPECT_TRUE(inside(data.platform_rotation.reshaped(), platform.rotation.reshaped()));
+    EXPECT_TRUE(inside(data.platform_position, platform_position));
+  }
+  // Not vacuously: the enclosures are bounded (by a little more than the
+  // spread of the box, which outermost-first products overestimate).
+  for (int k = 0; k < 3; ++k) EXPECT_LT(platform_position(k).width(), 2.0 * model.characteristic_length());
+}
+
+TEST(Interval, ChainPoseOverABoxEnclosesEveryPoseInIt) {
+  Random random(23);
+  for (const Kind kind : testing::kKinds) {
+    SCOPED_TRACE(kind_name(kind));
+    for (int trial = 0; trial < 5; ++trial) {
+      const Model model(random.member(kind));
+      with_coordinates(model.coordinates(),
+                       [&](auto k) { expect_chain_pose_enclosed<decltype(k)::value>(model, random); });
+    }
+  }
 }
 
 TEST(AssemblyModes, FindTheOriginalPoseAndOnlySolutions) {

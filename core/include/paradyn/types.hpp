@@ -12,6 +12,11 @@ namespace paradyn {
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
+// The same of another scalar, for the stages templated on it.
+template <typename S>
+using Vec3Of = Eigen::Matrix<S, 3, 1>;
+template <typename S>
+using Mat3Of = Eigen::Matrix<S, 3, 3>;
 
 // A member of the family has k coordinates (the passive chain's joints) and
 // as many legs, k <= kMaxCoordinates. Per-coordinate and per-leg values are
