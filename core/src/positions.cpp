@@ -23,15 +23,9 @@ void place_chain(const Model& model, Data& data, const Eigen::Matrix<double, K, 
   const auto at = [&](int j, const detail::ChainFrame<double>& frame, const Vec3& axis, const Vec3& origin) {
     c.axis[j] = axis;
     c.origin[j] = origin;
-    const Mat3& R = frame.rotation;
-    data.chain_rotation[j] = R;
+    data.chain_rotation[j] = frame.rotation;
     const Body& body = model.joint(j).body;
-    c.com[j].noalias() = R * body.com;
-    if (model.chain_masses().rotational[j]) {
-      c.inertia[j].noalias() = R * body.inertia * R.transpose();
-    } else {
-      c.inertia[j].setZero();
-    }
+    place_rigid_body(c, j, model.chain_masses().rotational[j], frame.rotation, body.com, body.inertia);
   };
   const detail::ChainFrame<double> platform = detail::chain_pose<double, K>(model, q, at);
   data.platform_rotation = platform.rotation;

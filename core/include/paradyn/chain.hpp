@@ -84,6 +84,20 @@ struct ChainMasses {
 using LegMasses = ChainMasses<kLegBodies>;
 using PassiveChainMasses = ChainMasses<kMaxCoordinates>;
 
+// Body k, a rigid body turned by `rotation` from its home axes: its centre
+// of mass offset and its inertia in base axes, R r and R J R^T (an exact
+// zero, not computed, for a body without inertia: `rotational` false).
+template <int N>
+void place_rigid_body(Chain<N>& c, int k, bool rotational, const Mat3& rotation, const Vec3& com,
+                      const Mat3& inertia) {
+  c.com[k].noalias() = rotation * com;
+  if (rotational) {
+    c.inertia[k].noalias() = rotation * inertia * rotation.transpose();
+  } else {
+    c.inertia[k].setZero();
+  }
+}
+
 // omega_k = omega_{k-1} + omega_{k,k-1} u_k                        eq. (11)-(12)
 // v_k     = v_{k-1} + omega_{k-1} x r_{k,k-1} + v_{k,k-1} u_k        eq. (13)
 // over the first `Bodies` bodies.

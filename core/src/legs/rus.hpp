@@ -147,14 +147,9 @@ inline void place_bodies(const RusLeg& rus, const Leg& leg, const Vec3& hooke_ce
   c.axis[0] = rus.motor_axis;
   c.axis[1].noalias() = carrier * leg.hooke_axis;
   c.axis[2] = second;
-  c.com[0].noalias() = carrier * rus.crank_body.com;
+  place_rigid_body(c, 0, leg.masses.rotational[0], carrier, rus.crank_body.com, rus.crank_body.inertia);
   c.com[1].setZero();
   c.com[2] = rus.rod.com * n;
-  if (leg.masses.rotational[0]) {
-    c.inertia[0].noalias() = carrier * rus.crank_body.inertia * carrier.transpose();
-  } else {
-    c.inertia[0].setZero();
-  }
   c.inertia[1].setZero();
   axial_inertia(rus.rod, n, c.inertia[2]);
 }
