@@ -84,44 +84,83 @@ TEST(Interval, EnclosuresHoldEverySampledValue) {
   EXPECT_EQ(interval::down(0.0), -interval::kTiny);
 }
 
-// The chain's pose is one template for both scalars: compiled for
-// intervals over a box of coordinates, it encloses positions()' pose (the
-// doubles) at every point of the box, for every kind of member.
+// The chain's pose and its recursion (eq. 11-13, 18, 21) are one template
+// for every scalar: compiled for intervals over a box of coordinates, rates
+// and accelerations, they enclose the workspace's doubles (positions(),
+// velocities(), accelerations(), inverse_dynamics()) at every point of the
+// box, for every kind of member. Wide boxes try the interval operations
+// over ranges; narrow ones (`width` 1e-9) make the enclosures tight enough
+// that any difference between the stages and the template shows.
 template <int K>
-void expect_chain_pose_enclosed(const Model& model, Random& random) {
+void expect_chain_enclosed(const Model& model, Random& random, double width) {
   using interval::Interval;
+  const auto box_around = [&](double centre, double width) {
+    const double c = centre + random.uniform(-1, 1) * width;
+    return Interval{c - width, c + width};
+  };
   const VecX home = model.home();
   std::array<Interval, K> box;
+  ChainOf<Interval, kMaxCoordinates> chain;
+  const PassiveChain& layout = Data(model).chain;
   for (int j = 0; j < K; ++j) {
-    const double width = model.joint(j).type == JointType::revolute ? 0.05 : 0.05 * model.characteristic_length();
-    const double centre = home(j) + random.uniform(-1, 1) * width;
-    box[j] = {centre - width, centre + width};
+    const bool revolute = model.joint(j).type == JointType::revolute;
+    box[j] = box_around(home(j) + random.uniform(-0.05, 0.05),
+                        revolute ? width : width * model.characteristic_length());
+    chain.rate(j) = box_around(random.uniform(-0.5, 0.5), width);
+    chain.accel(j) = box_around(random.uniform(-0.5, 0.5), width);
+    chain.joint_type[j] = layout.joint_type[j];
+    chain.at_previous_origin[j] = layout.at_previous_origin[j];
   }
-  std::array<Vec3Of<Interval>, K> axis, origin;
   std::array<Mat3Of<Interval>, K> rotation;
   const auto at = [&](int j, const detail::ChainFrame<Interval>& frame, const Vec3Of<Interval>& u,
                       const Vec3Of<Interval>& a) {
-    axis[j] = u;
-    origin[j] = a;
+    chain.axis[j] = u;
+    chain.origin[j] = a;
     rotation[j] = frame.rotation;
+    const Body& body = model.joint(j).body;
+    chain.com[j] = frame.rotation * body.com.cast<Interval>();
+    chain.inertia[j] = frame.rotation * body.inertia.cast<Interval>() * frame.rotation.transpose();
+    if (!model.chain_masses().rotational[j]) chain.inertia[j].setZero();
   };
   const detail::ChainFrame<Interval> platform = detail::chain_pose<Interval, K>(model, box, at);
   const Vec3Of<Interval> platform_position = platform(model.platform_origin());
+  chain_velocities<K>(chain);
+  chain_accelerations<K>(chain);
+  chain_wrenches<K>(chain, model.chain_masses(), Vec3(0.0, 0.0, -model.gravity()));
+
   const auto inside = [](const auto& value, const auto& enclosure) {
     for (int k = 0; k < value.size(); ++k) {
       if (!enclosure(k).contains(value(k))) return false;
     }
     return true;
   };
+  const auto point_in = [&](const auto& intervals) {
+    VecX x(K);
+    for (int j = 0; j < K; ++j) {
+      x(j) = std::clamp(random.uniform(intervals(j).lo, intervals(j).hi), intervals(j).lo, intervals(j).hi);
+    }
+    return x;
+  };
   Data data(model);
   for (int sample = 0; sample < 20; ++sample) {
     VecX q(K);
     for (int j = 0; j < K; ++j) q(j) = std::clamp(random.uniform(box[j].lo, box[j].hi), box[j].lo, box[j].hi);
-    positions(model, data, q);  // the chain is placed before any leg's status
+    // The stages stop at a leg's singularity or limit; the chain is placed
+    // and moved before any leg's status.
+    positions(model, data, q);
+    velocities(model, data, point_in(chain.rate));
+    accelerations(model, data, point_in(chain.accel));
+    inverse_dynamics(model, data);
     for (int j = 0; j < K; ++j) {
-      EXPECT_TRUE(inside(data.chain.axis[j], axis[j])) << "joint " << j;
-      EXPECT_TRUE(inside(data.chain.origin[j], origin[j])) << "joint " << j;
-      EXPECT_TRUE(inside(data.chain_rotation[j].reshaped(), rotation[j].reshaped())) << "joint " << j;
+      SCOPED_TRACE("joint " + std::to_string(j));
+      EXPECT_TRUE(inside(data.chain.axis[j], chain.axis[j]));
+      EXPECT_TRUE(inside(data.chain.origin[j], chain.origin[j]));
+      EXPECT_TRUE(inside(data.chain_rotation[j].reshaped(), rotation[j].reshaped()));
+      EXPECT_TRUE(inside(data.chain.omega[j], chain.omega[j]));
+      EXPECT_TRUE(inside(data.chain.velocity[j], chain.velocity[j]));
+      EXPECT_TRUE(inside(data.chain.epsilon[j], chain.epsilon[j]));
+      EXPECT_TRUE(inside(data.chain.acceleration[j], chain.acceleration[j]));
+      EXPECT_TRUE(chain.generalized_force(j).contains(data.chain.generalized_force(j)));
     }
     EXPECT_TRUE(inside(data.platform_rotation.reshaped(), platform.rotation.reshaped()));
     EXPECT_TRUE(inside(data.platform_position, platform_position));
@@ -131,14 +170,15 @@ void expect_chain_pose_enclosed(const Model& model, Random& random) {
   for (int k = 0; k < 3; ++k) EXPECT_LT(platform_position(k).width(), 2.0 * model.characteristic_length());
 }
 
-TEST(Interval, ChainPoseOverABoxEnclosesEveryPoseInIt) {
+TEST(Interval, ChainOverABoxEnclosesEveryMotionInIt) {
   Random random(23);
   for (const Kind kind : testing::kKinds) {
     SCOPED_TRACE(kind_name(kind));
-    for (int trial = 0; trial < 5; ++trial) {
+    for (int trial = 0; trial < 6; ++trial) {
       const Model model(random.member(kind));
+      const double width = trial % 2 == 0 ? 0.05 : 1e-9;
       with_coordinates(model.coordinates(),
-                       [&](auto k) { expect_chain_pose_enclosed<decltype(k)::value>(model, random); });
+                       [&](auto k) { expect_chain_enclosed<decltype(k)::value>(model, random, width); });
     }
   }
 }

@@ -13,17 +13,22 @@
 //
 // Everything is in base axes. Body k's reference point is origin[k] (the
 // paper's A_k, D_k); joint k's axis u_k is fixed in body k-1 and passes
-// through origin[k] when revolute.
+// through origin[k] when revolute. The recursion is written once for a
+// scalar S (Pinocchio's way): Chain<N> is the doubles' chain, the
+// workspace's; the masses (ChainMasses) are the Model's doubles.
 #pragma once
 
 #include "paradyn/legs.hpp"
 
 namespace paradyn {
 
-template <int N>
-struct Chain {
+template <typename S, int N>
+struct ChainOf {
   static constexpr int kCapacity = N;
-  using Values = Eigen::Matrix<double, N, 1>;
+  using Scalar = S;
+  using Vec3 = Vec3Of<S>;
+  using Mat3 = Mat3Of<S>;
+  using Values = Eigen::Matrix<S, N, 1>;
 
   // Set once per chain, from the Model's geometry: the joints, and the
   // joints that share their centre with the one before (a term of the
@@ -55,7 +60,7 @@ struct Chain {
   std::array<Vec3, N> moment;
   Values generalized_force = Values::Zero();
 
-  Chain() {
+  ChainOf() {
     for (int k = 0; k < N; ++k) {
       for (Vec3* v : {&axis[k], &origin[k], &com[k], &omega[k], &velocity[k], &epsilon[k], &acceleration[k],
                       &force[k], &moment[k]}) {
@@ -66,6 +71,8 @@ struct Chain {
   }
 };
 
+template <int N>
+using Chain = ChainOf<double, N>;
 using LegChain = Chain<kLegBodies>;
 using PassiveChain = Chain<kMaxCoordinates>;
 
@@ -101,12 +108,13 @@ void place_rigid_body(Chain<N>& c, int k, bool rotational, const Mat3& rotation,
 // omega_k = omega_{k-1} + omega_{k,k-1} u_k                        eq. (11)-(12)
 // v_k     = v_{k-1} + omega_{k-1} x r_{k,k-1} + v_{k,k-1} u_k        eq. (13)
 // over the first `Bodies` bodies.
-template <int Bodies, int N>
-void chain_velocities(Chain<N>& c) {
+template <int Bodies, typename S, int N>
+void chain_velocities(ChainOf<S, N>& c) {
   static_assert(Bodies <= N);
-  Vec3 omega = Vec3::Zero();  // the base is at rest
-  Vec3 velocity = Vec3::Zero();
-  Vec3 previous = c.origin[0];  // joint 1's centre is fixed in the base
+  using Vec = Vec3Of<S>;
+  Vec omega = Vec::Zero();  // the base is at rest
+  Vec velocity = Vec::Zero();
+  Vec previous = c.origin[0];  // joint 1's centre is fixed in the base
   for (int k = 0; k < Bodies; ++k) {
     if (!c.at_previous_origin[k]) velocity += omega.cross(c.origin[k] - previous);
     if (c.joint_type[k] == JointType::revolute) {
@@ -124,16 +132,17 @@ void chain_velocities(Chain<N>& c) {
 // gamma_k = gamma_{k-1} + (eps~ + omega~ omega~)_{k-1} r_{k,k-1}
 //           + gamma_{k,k-1} u_k + 2 v_{k,k-1} omega_{k-1} x u_k        eq. (18)
 // Needs chain_velocities first.
-template <int Bodies, int N>
-void chain_accelerations(Chain<N>& c) {
-  Vec3 omega = Vec3::Zero();
-  Vec3 epsilon = Vec3::Zero();
-  Vec3 acceleration = Vec3::Zero();
-  Vec3 previous = c.origin[0];
+template <int Bodies, typename S, int N>
+void chain_accelerations(ChainOf<S, N>& c) {
+  using Vec = Vec3Of<S>;
+  Vec omega = Vec::Zero();
+  Vec epsilon = Vec::Zero();
+  Vec acceleration = Vec::Zero();
+  Vec previous = c.origin[0];
   for (int k = 0; k < Bodies; ++k) {
-    const Vec3& u = c.axis[k];
+    const Vec& u = c.axis[k];
     if (!c.at_previous_origin[k]) {
-      const Vec3 r = c.origin[k] - previous;
+      const Vec r = c.origin[k] - previous;
       acceleration += epsilon.cross(r) + omega.cross(omega.cross(r));
     }
     const bool revolute = c.joint_type[k] == JointType::revolute;
@@ -156,11 +165,12 @@ void chain_accelerations(Chain<N>& c) {
 // (18), which is linear in them: the same recursion without the velocity
 // products. After chain_accelerations at zero relative acceleration, this
 // completes eq. (18) without a second full pass.
-template <int Bodies, int N>
-void chain_add_accelerations(Chain<N>& c, const typename Chain<N>::Values& accel) {
-  Vec3 epsilon = Vec3::Zero();
-  Vec3 acceleration = Vec3::Zero();
-  Vec3 previous = c.origin[0];
+template <int Bodies, typename S, int N>
+void chain_add_accelerations(ChainOf<S, N>& c, const typename ChainOf<S, N>::Values& accel) {
+  using Vec = Vec3Of<S>;
+  Vec epsilon = Vec::Zero();
+  Vec acceleration = Vec::Zero();
+  Vec previous = c.origin[0];
   for (int k = 0; k < Bodies; ++k) {
     if (!c.at_previous_origin[k]) acceleration += epsilon.cross(c.origin[k] - previous);
     (c.joint_type[k] == JointType::revolute ? epsilon : acceleration) += accel(k) * c.axis[k];
@@ -173,13 +183,15 @@ void chain_add_accelerations(Chain<N>& c, const typename Chain<N>::Values& accel
 
 // Velocity and acceleration of a point fixed in body k, at offset r from A_k.
 // Inline: they run for every body and joint of every sample.
-template <int N>
-EIGEN_STRONG_INLINE Vec3 point_velocity(const Chain<N>& c, int body, const Vec3& r) {
+template <typename S, int N>
+EIGEN_STRONG_INLINE Vec3Of<S> point_velocity(const ChainOf<S, N>& c, int body,
+                                             const typename ChainOf<S, N>::Vec3& r) {
   return c.velocity[body] + c.omega[body].cross(r);
 }
-template <int N>
-EIGEN_STRONG_INLINE Vec3 point_acceleration(const Chain<N>& c, int body, const Vec3& r) {
-  const Vec3& omega = c.omega[body];
+template <typename S, int N>
+EIGEN_STRONG_INLINE Vec3Of<S> point_acceleration(const ChainOf<S, N>& c, int body,
+                                                 const typename ChainOf<S, N>::Vec3& r) {
+  const Vec3Of<S>& omega = c.omega[body];
   return c.acceleration[body] + c.epsilon[body].cross(r) + omega.cross(omega.cross(r));
 }
 
@@ -187,9 +199,9 @@ EIGEN_STRONG_INLINE Vec3 point_acceleration(const Chain<N>& c, int body, const V
 // velocity, per rate of the first `Joints` joints: column j <= k is
 // u_j x (point - A_j) and u_j for a revolute joint, u_j and 0 for a
 // prismatic one (eq. 11-13 in matrix form).
-template <int Joints, int N>
-void body_jacobian(const Chain<N>& c, int k, const Vec3& point, Eigen::Matrix<double, 3, Joints>& linear,
-                   Eigen::Matrix<double, 3, Joints>& angular) {
+template <int Joints, typename S, int N>
+void body_jacobian(const ChainOf<S, N>& c, int k, const typename ChainOf<S, N>::Vec3& point,
+                   Eigen::Matrix<S, 3, Joints>& linear, Eigen::Matrix<S, 3, Joints>& angular) {
   linear.setZero();
   angular.setZero();
   for (int j = 0; j <= k && j < Joints; ++j) {
@@ -206,24 +218,26 @@ void body_jacobian(const Chain<N>& c, int k, const Vec3& point, Eigen::Matrix<do
 // F_k  = F_k0 + F_{k+1},  M_k = M_k0 + M_{k+1} + r_{k+1,k} x F_{k+1}   eq. (21)
 // then generalized_force_k = u_k . M_k (revolute) or u_k . F_k (prismatic).
 // Needs chain_accelerations first.
-template <int Bodies, int N>
-void chain_wrenches(Chain<N>& c, const ChainMasses<N>& masses, const Vec3& gravity) {
-  Vec3 force = Vec3::Zero();
-  Vec3 moment = Vec3::Zero();
+template <int Bodies, typename S, int N>
+void chain_wrenches(ChainOf<S, N>& c, const ChainMasses<N>& masses, const Vec3& gravity) {
+  using Vec = Vec3Of<S>;
+  const auto& g = gravity.cast<S>();  // gravity itself for doubles
+  Vec force = Vec::Zero();
+  Vec moment = Vec::Zero();
   for (int k = Bodies - 1; k >= 0; --k) {
     // Carry the outer bodies' wrench from A_{k+1} to A_k.
     if (k + 1 < Bodies && !c.at_previous_origin[k + 1]) moment += (c.origin[k + 1] - c.origin[k]).cross(force);
-    const Vec3& r = c.com[k];
-    const Vec3& omega = c.omega[k];
-    const Mat3& inertia = c.inertia[k];
+    const Vec& r = c.com[k];
+    const Vec& omega = c.omega[k];
+    const Mat3Of<S>& inertia = c.inertia[k];
     const bool offset = masses.massive(k) && !masses.com_at_origin[k];
-    Vec3 body_force = Vec3::Zero();
+    Vec body_force = Vec::Zero();
     if (masses.massive(k)) {
-      body_force = masses.mass[k] * (point_acceleration(c, k, r) - gravity);
+      body_force = masses.mass[k] * (point_acceleration(c, k, r) - g);
       force += body_force;
     }
     if (masses.rotational[k]) {
-      Vec3 body_moment = inertia * c.epsilon[k] + omega.cross(inertia * omega);
+      Vec body_moment = inertia * c.epsilon[k] + omega.cross(inertia * omega);
       if (offset) body_moment += r.cross(body_force);
       moment += body_moment;
     } else if (offset) {
