@@ -43,8 +43,8 @@ def view_command(args) -> int:
         motion, description = read_motion_csv(args.motion, setup.robot.coordinates), f"motion file {args.motion}"
     view = RobotView(setup.robot, motion, limits=setup.config.limits, title=f"{setup.what}, {description}",
                      host=args.host, port=args.port)
-    print(f"paradyn view: {setup.what}, {description}: open {view.url} (Ctrl-C stops)", flush=True)
-    try:
+    try:  # a Ctrl-C as soon as the address shows stops cleanly too
+        print(f"paradyn view: {setup.what}, {description}: open {view.url} (Ctrl-C stops)", flush=True)
         threading.Event().wait()
     except KeyboardInterrupt:
         signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C does not cut the stop short
