@@ -153,8 +153,11 @@ def test_chromium_draws_the_robot_and_the_slider_moves_it():
 
 def test_paradyn_view_serves_until_interrupted():
     port = free_port()
+    # Ctrl-C's default action in the child, whatever this process inherited: a
+    # shell's background job starts with SIGINT ignored, and so would the view.
     process = subprocess.Popen([sys.executable, "-m", "paradyn", "view", str(EXAMPLES / "tricept.toml"), "--port",
-                                str(port)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                                str(port)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         line = process.stdout.readline()
         url = re.search(r"open (http://\S+)", line).group(1)
