@@ -430,14 +430,15 @@ def test_notation_md_csv_and_config_names_exist():
 @pytest.mark.skipif(not HEADERS.exists(), reason="C++ sources not beside the tests")
 def test_notation_md_cpp_names_exist():
     """Every `Type::member` is a member of a struct or class of the core's
-    headers, every other name a function or field there."""
+    headers (or of one a `using` names), every other name a function or
+    field there."""
     headers = "\n".join(path.read_text() for path in HEADERS.glob("*.hpp"))
     names = notation_cells("C++") + notation_cells("C++ (`Chain`)") + notation_cells("C++ (`Parameters`)")
     assert len(names) > 50
     for name in names:
         owner, _, member = name.rpartition("::")
         if owner:
-            assert re.search(rf"\b(struct|class) {owner}\b", headers), name
+            assert re.search(rf"\b(struct|class) {owner}\b|\busing {owner} = ", headers), name
         assert re.search(rf"\b{member}\b", headers), name
 
 

@@ -24,7 +24,7 @@ struct JointMotion {
   JointMotion(const ChainJoint& joint_, const S& q) : joint(&joint_), angle(q - S(joint_.home)) {
     using std::cos;
     using std::sin;
-    if (revolute()) detail::rotation(joint->axis, cos(angle), sin(angle), rotation);
+    if (revolute()) detail::rotation<S>(joint->axis, cos(angle), sin(angle), rotation);
   }
   bool revolute() const { return joint->type == JointType::revolute; }
   // The motion of a point v, and of a vector w (the turn alone).

@@ -15,20 +15,23 @@ namespace paradyn::detail {
 // an isotropic matrix, infinite for a singular one (and for an inverse that
 // overflowed or is not finite).
 template <typename Matrix, typename Inverse, typename Scale, typename ScaleInverse>
-double scaled_condition(const Matrix& a, const Inverse& a_inverse, const Scale& scale,
-                        const ScaleInverse& scale_inverse) {
+typename Matrix::Scalar scaled_condition(const Matrix& a, const Inverse& a_inverse, const Scale& scale,
+                                         const ScaleInverse& scale_inverse) {
+  using S = typename Matrix::Scalar;
   constexpr int K = Matrix::RowsAtCompileTime;
-  const double norm = (a * scale.asDiagonal()).norm();
-  const double inverse_norm = (scale_inverse.asDiagonal() * a_inverse).norm();
-  const double kappa = norm * inverse_norm / K;
-  return kappa <= std::numeric_limits<double>::max() ? kappa : std::numeric_limits<double>::infinity();
+  const S norm = (a * scale.asDiagonal()).norm();
+  const S inverse_norm = (scale_inverse.asDiagonal() * a_inverse).norm();
+  const S kappa = norm * inverse_norm / K;
+  return kappa <= std::numeric_limits<double>::max() ? kappa : S(std::numeric_limits<double>::infinity());
 }
 
 // The same number for a 3 x 3 matrix with the singular values (s, 1, 1):
 // sqrt((2 + s^2) (2 + 1 / s^2)) / 3.
-inline double isotropic_but_one_condition(double s) {
-  const double kappa = std::sqrt((2.0 + s * s) * (2.0 + 1.0 / (s * s))) / 3.0;
-  return kappa <= std::numeric_limits<double>::max() ? kappa : std::numeric_limits<double>::infinity();
+template <typename S>
+S isotropic_but_one_condition(const S& s) {
+  using std::sqrt;
+  const S kappa = sqrt((2.0 + s * s) * (2.0 + 1.0 / (s * s))) / 3.0;
+  return kappa <= std::numeric_limits<double>::max() ? kappa : S(std::numeric_limits<double>::infinity());
 }
 
 }  // namespace paradyn::detail

@@ -1,7 +1,5 @@
 #include "paradyn/data.hpp"
 
-#include "legs/dispatch.hpp"
-
 namespace paradyn {
 
 const char* describe(Status status) {
@@ -46,41 +44,6 @@ const char* status_name(Status status) {
   return "unknown";
 }
 
-Data::Data(const Model& model) : coordinates(model.coordinates()) {
-  const int k = coordinates;
-  for (VecX* v : {&q, &qd, &qdd, &stroke, &phi10, &phi21, &hooke_sine, &stroke_rate, &leg_condition, &stroke_accel,
-                  &generalized_force, &force, &friction, &power, &bias_force}) {
-    v->setZero(k);
-  }
-  jacobian.setZero(k, k);
-  jacobian_inverse.setZero(k, k);
-  mass_matrix.setZero(k, k);
-  leg_condition.setOnes(k);
-  for (Mat3& r : chain_rotation) r.setIdentity();
-  for (int j = 0; j < k; ++j) {
-    const ChainJoint& joint = model.joint(j);
-    chain.joint_type[j] = joint.type;
-    // A revolute joint whose axis passes through the previous joint's point
-    // keeps the moved body's reference point on it.
-    chain.at_previous_origin[j] =
-        j > 0 && joint.type == JointType::revolute && joint.point == model.joint(j - 1).point;
-  }
-  for (int i = 0; i < kMaxLegs; ++i) {
-    if (i < k) {
-      const Leg& l = model.leg(i);
-      LegChain& c = leg[i];
-      for (int m = 0; m < kLegBodies; ++m) c.joint_type[m] = l.layout.bodies[m].joint;
-      c.at_previous_origin = l.layout.at_previous_origin;
-    }
-    for (Vec3* v : {&platform_arm[i], &ball_joint[i], &hooke_centre[i], &leg_axis[i]}) v->setZero();
-    carrier_rotation[i].setIdentity();
-    cross_rotation[i].setIdentity();
-    leg_rotation[i].setIdentity();
-    leg_system[i].setZero();
-    leg_system_inverse[i].setZero();
-    ball_velocity_map[i].setZero(3, k);
-    virtual_rates[i].setZero(3, k);
-  }
-}
+template struct DataOf<double>;
 
 }  // namespace paradyn

@@ -54,4 +54,12 @@ inline double fast_atan2(double y, double x) {
   return std::signbit(y) ? -angle : angle;
 }
 
+// Another scalar's own atan2 (a derivative's: its value then differs from
+// the doubles' in the last places).
+template <typename S>
+S fast_atan2(const S& y, const S& x) {
+  using std::atan2;
+  return atan2(y, x);
+}
+
 }  // namespace paradyn::detail

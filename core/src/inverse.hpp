@@ -13,18 +13,19 @@ namespace paradyn::detail {
 // partial pivoting, unrolled for K: Eigen's own LU takes its blocked path
 // there, four times slower for 6 x 6. A singular matrix gives an inverse
 // that is not finite.
-template <int K>
-Eigen::Matrix<double, K, K> inverse(const Eigen::Matrix<double, K, K>& a) {
+template <int K, typename S>
+Eigen::Matrix<S, K, K> inverse(const Eigen::Matrix<S, K, K>& a) {
+  using std::abs;
   if constexpr (K <= 4) {
     return a.inverse();
   } else {
     // [m | inv] in row-major storage: the row operations run over contiguous memory.
-    Eigen::Matrix<double, K, 2 * K, Eigen::RowMajor> augmented;
-    augmented << a, Eigen::Matrix<double, K, K>::Identity();
+    Eigen::Matrix<S, K, 2 * K, Eigen::RowMajor> augmented;
+    augmented << a, Eigen::Matrix<S, K, K>::Identity();
     for (int c = 0; c < K; ++c) {
       int pivot = c;
       for (int r = c + 1; r < K; ++r) {
-        if (std::abs(augmented(r, c)) > std::abs(augmented(pivot, c))) pivot = r;
+        if (abs(augmented(r, c)) > abs(augmented(pivot, c))) pivot = r;
       }
       if (pivot != c) augmented.row(c).swap(augmented.row(pivot));
       augmented.row(c) *= 1.0 / augmented(c, c);

@@ -27,11 +27,13 @@ Status velocities(const Model& model, Data& data, VectorRef qd);
 // matrix is singular (singular_hooke_joint, or singular_slider for a PUS
 // rod perpendicular to its slider), else the Jacobian
 // (singular_jacobian), else ok; with the leg (-1 for none) and the measure.
-struct Singularity {
+template <typename S>
+struct SingularityOf {
   Status status = Status::ok;
   int leg = -1;
-  double measure = 1.0;
+  S measure = S(1.0);
 };
+using Singularity = SingularityOf<double>;
 Singularity singularity(const Model& model, const Data& data);
 
 // Accelerations, eq. (17)-(18): each leg's relative joint accelerations and

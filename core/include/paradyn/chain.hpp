@@ -94,8 +94,8 @@ using PassiveChainMasses = ChainMasses<kMaxCoordinates>;
 // Body k, a rigid body turned by `rotation` from its home axes: its centre
 // of mass offset and its inertia in base axes, R r and R J R^T (an exact
 // zero, not computed, for a body without inertia: `rotational` false).
-template <int N>
-void place_rigid_body(Chain<N>& c, int k, bool rotational, const Mat3& rotation, const Vec3& com,
+template <typename S, int N>
+void place_rigid_body(ChainOf<S, N>& c, int k, bool rotational, const Mat3Of<S>& rotation, const Vec3& com,
                       const Mat3& inertia) {
   c.com[k].noalias() = rotation * com;
   if (rotational) {

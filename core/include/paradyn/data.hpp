@@ -46,8 +46,21 @@ inline bool is_singular(Status status) {
          status == Status::singular_crank || status == Status::singular_jacobian;
 }
 
-struct Data {
-  explicit Data(const Model& model);
+// Written once for a scalar S, as the stages that fill it (positions.hpp and
+// the others in src/): Data is the doubles' workspace, the one the library's
+// algorithms take; another scalar (a derivative's) gets its own DataOf.
+template <typename S>
+struct DataOf {
+  using Scalar = S;
+  using Vec3 = Vec3Of<S>;
+  using Mat3 = Mat3Of<S>;
+  using VecX = VecXOf<S>;
+  using MatX = MatXOf<S>;
+  using Mat3X = Mat3XOf<S>;
+  using LegChain = ChainOf<S, kLegBodies>;
+  using PassiveChain = ChainOf<S, kMaxCoordinates>;
+
+  explicit DataOf(const Model& model);
 
   int coordinates;  // k, and the number of legs
 
@@ -82,7 +95,7 @@ struct Data {
   VecX stroke_rate;
   // The singularity measure (docs/method.md): of the length-scaled Jacobian,
   // and of each leg's length-scaled eq. (14) matrix; infinite when singular.
-  double jacobian_condition = 1.0;
+  S jacobian_condition = S(1.0);
   VecX leg_condition;
 
   // accelerations() -- eq. (17)-(18)
@@ -110,5 +123,46 @@ struct Data {
 
   int failed_leg = -1;  // the failing leg's index when a stage returned a leg's failure, else -1
 };
+
+template <typename S>
+DataOf<S>::DataOf(const Model& model) : coordinates(model.coordinates()) {
+  const int k = coordinates;
+  for (VecX* v : {&q, &qd, &qdd, &stroke, &phi10, &phi21, &hooke_sine, &stroke_rate, &leg_condition, &stroke_accel,
+                  &generalized_force, &force, &friction, &power, &bias_force}) {
+    v->setZero(k);
+  }
+  jacobian.setZero(k, k);
+  jacobian_inverse.setZero(k, k);
+  mass_matrix.setZero(k, k);
+  leg_condition.setOnes(k);
+  for (Mat3& r : chain_rotation) r.setIdentity();
+  for (int j = 0; j < k; ++j) {
+    const ChainJoint& joint = model.joint(j);
+    chain.joint_type[j] = joint.type;
+    // A revolute joint whose axis passes through the previous joint's point
+    // keeps the moved body's reference point on it.
+    chain.at_previous_origin[j] =
+        j > 0 && joint.type == JointType::revolute && joint.point == model.joint(j - 1).point;
+  }
+  for (int i = 0; i < kMaxLegs; ++i) {
+    if (i < k) {
+      const Leg& l = model.leg(i);
+      LegChain& c = leg[i];
+      for (int m = 0; m < kLegBodies; ++m) c.joint_type[m] = l.layout.bodies[m].joint;
+      c.at_previous_origin = l.layout.at_previous_origin;
+    }
+    for (Vec3* v : {&platform_arm[i], &ball_joint[i], &hooke_centre[i], &leg_axis[i]}) v->setZero();
+    carrier_rotation[i].setIdentity();
+    cross_rotation[i].setIdentity();
+    leg_rotation[i].setIdentity();
+    leg_system[i].setZero();
+    leg_system_inverse[i].setZero();
+    ball_velocity_map[i].setZero(3, k);
+    virtual_rates[i].setZero(3, k);
+  }
+}
+
+using Data = DataOf<double>;
+extern template struct DataOf<double>;
 
 }  // namespace paradyn

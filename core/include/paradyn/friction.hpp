@@ -11,10 +11,15 @@ namespace paradyn {
 inline bool has_friction(const FrictionParameters& f) { return f.viscous != 0.0 || f.coulomb != 0.0; }
 
 // sign(rate), 0 at rest.
-inline double friction_sign(double rate) { return static_cast<double>((rate > 0.0) - (rate < 0.0)); }
+template <typename S>
+double friction_sign(const S& rate) {
+  return static_cast<double>((rate > 0.0) - (rate < 0.0));
+}
 
-// Fv rate + Fc sign(rate): the share of the actuator force in the inverse model.
-inline double friction_force(const FrictionParameters& f, double rate) {
+// Fv rate + Fc sign(rate): the share of the actuator force in the inverse
+// model, in the rate's scalar.
+template <typename S>
+S friction_force(const FrictionParameters& f, const S& rate) {
   return f.viscous * rate + f.coulomb * friction_sign(rate);
 }
 

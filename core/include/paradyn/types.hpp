@@ -28,9 +28,15 @@ inline constexpr int kMaxLegs = kMaxCoordinates;
 // limits.singularity_condition says otherwise (docs/method.md).
 inline constexpr double kSingularityCondition = 1e8;
 
-using VecX = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxCoordinates, 1>;
-using MatX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCoordinates, kMaxCoordinates>;
-using Mat3X = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxCoordinates>;
+template <typename S>
+using VecXOf = Eigen::Matrix<S, Eigen::Dynamic, 1, 0, kMaxCoordinates, 1>;
+template <typename S>
+using MatXOf = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCoordinates, kMaxCoordinates>;
+template <typename S>
+using Mat3XOf = Eigen::Matrix<S, 3, Eigen::Dynamic, 0, 3, kMaxCoordinates>;
+using VecX = VecXOf<double>;
+using MatX = MatXOf<double>;
+using Mat3X = Mat3XOf<double>;
 using MatX3 = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxCoordinates, 3>;
 
 // Inputs of k values: any contiguous vector (Vec3, VecX, a mapped array).
@@ -43,8 +49,8 @@ enum class JointType { revolute, prismatic };
 // compile-time K: their arithmetic is then unrolled.
 template <int Rows, int Cols, typename Plain>
 auto fixed(Plain&& m) {
-  using Scalar = std::remove_pointer_t<decltype(m.data())>;  // const double for read-only storage
-  using Matrix = Eigen::Matrix<double, Rows, Cols>;
+  using Scalar = std::remove_pointer_t<decltype(m.data())>;  // const for read-only storage
+  using Matrix = Eigen::Matrix<std::remove_const_t<Scalar>, Rows, Cols>;
   eigen_assert(m.rows() == Rows && m.cols() == Cols);
   return Eigen::Map<std::conditional_t<std::is_const_v<Scalar>, const Matrix, Matrix>>(m.data());
 }

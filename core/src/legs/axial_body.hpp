@@ -25,9 +25,10 @@ inline AxialBody axial_body(const std::string& key, const AxialBodyParameters& p
 }
 
 // About the centre of mass, for the axis n: I_t 1 + (I_a - I_t) n n^T, symmetric.
-inline void axial_inertia(const AxialBody& body, const Vec3& n, Mat3& inertia) {
+template <typename S>
+void axial_inertia(const AxialBody& body, const Vec3Of<S>& n, Mat3Of<S>& inertia) {
   const double t = body.inertia_transverse;
-  const Vec3 dn = (body.inertia_axial - t) * n;
+  const Vec3Of<S> dn = (body.inertia_axial - t) * n;
   inertia(0, 0) = dn(0) * n(0) + t;
   inertia(1, 1) = dn(1) * n(1) + t;
   inertia(2, 2) = dn(2) * n(2) + t;

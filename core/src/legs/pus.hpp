@@ -62,17 +62,19 @@ inline LegMasses masses(const PusLeg& pus) {
 // eq. (9)-(10): where the rod of constant length l meets the slider's line,
 // |d - lambda s| = l: lambda = s.d - branch sqrt((s.d)^2 - |d|^2 + l^2), the
 // root that is zero at home.
-inline Status close_loop(const PusLeg& pus, const Leg& leg, double degenerate, const Vec3& ball, Vec3& hooke_centre,
-                         Vec3& axis, double& stroke, Mat3&) {
-  const Vec3 d = ball - leg.base;
+template <typename S>
+Status close_loop(const PusLeg& pus, const Leg& leg, double degenerate, const Vec3Of<S>& ball,
+                  Vec3Of<S>& hooke_centre, Vec3Of<S>& axis, S& stroke, Mat3Of<S>&) {
+  using std::sqrt;
+  const Vec3Of<S> d = ball - leg.base;
   const Vec3& s = pus.slider_axis;
-  const double along = s.dot(d);
-  const double discriminant = along * along - (d.squaredNorm() - pus.rod_length * pus.rod_length);
+  const S along = d.dot(s);
+  const S discriminant = along * along - (d.squaredNorm() - pus.rod_length * pus.rod_length);
   if (!(discriminant >= 0.0)) return Status::unreachable_leg;
-  stroke = along - pus.branch * std::sqrt(discriminant);
+  stroke = along - pus.branch * sqrt(discriminant);
   hooke_centre = leg.base + stroke * s;
-  const Vec3 rod = ball - hooke_centre;
-  const double length = rod.norm();
+  const Vec3Of<S> rod = ball - hooke_centre;
+  const S length = rod.norm();
   if (!(length > degenerate)) return Status::degenerate_leg;
   axis = rod / length;
   return Status::ok;
@@ -87,17 +89,18 @@ inline Vec3 home_axis(const PusLeg& pus, const std::string& key, const Leg& leg,
   Vec3 centre, axis;
   double stroke = 0.0;
   Mat3 carrier;
-  if (close_loop(pus, leg, 0.0, ball, centre, axis, stroke, carrier) != Status::ok) {
+  if (close_loop<double>(pus, leg, 0.0, ball, centre, axis, stroke, carrier) != Status::ok) {
     validation::reject(key + ".rod_length", "is too short to reach the ball joint from the slider at home", pus.rod_length);
   }
   return axis;
 }
 
-inline void place_bodies(const PusLeg& pus, const Leg& leg, const Vec3& hooke_centre, const Vec3&, const Vec3& n,
-                         const Vec3& second, const Mat3&, LegChain& c) {
+template <typename S>
+void place_bodies(const PusLeg& pus, const Leg& leg, const Vec3Of<S>& hooke_centre, const Vec3Of<S>&,
+                  const Vec3Of<S>& n, const Vec3Of<S>& second, const Mat3Of<S>&, ChainOf<S, kLegBodies>& c) {
   c.origin[0] = c.origin[1] = c.origin[2] = hooke_centre;
-  c.axis[0] = pus.slider_axis;
-  c.axis[1] = leg.hooke_axis;
+  c.axis[0] = pus.slider_axis.cast<S>();
+  c.axis[1] = leg.hooke_axis.cast<S>();
   c.axis[2] = second;
   c.com[0].setZero();
   c.com[1].setZero();
@@ -116,16 +119,19 @@ inline LegInertialBodies inertial_bodies(const PusLeg& pus) {
 }
 
 // The eq. (14) matrix with its revolute columns over the rod's length.
-inline double leg_condition(const PusLeg& pus, const Data& data, int i) {
+template <typename S>
+S leg_condition(const PusLeg& pus, const DataOf<S>& data, int i) {
   return detail::scaled_condition(data.leg_system[i], data.leg_system_inverse[i], pus.condition_scale,
                                   pus.condition_scale_inverse);
 }
 
 // Singular with the rod along the Hooke joint's first axis (sin psi = 0) or
 // perpendicular to the slider (s . n = 0): the nearer of the two to zero.
-inline Status singular_status(const PusLeg& pus, const Data& data, int i) {
-  return std::abs(pus.slider_axis.dot(data.leg_axis[i])) < data.hooke_sine(i) ? Status::singular_slider
-                                                                               : Status::singular_hooke_joint;
+template <typename S>
+Status singular_status(const PusLeg& pus, const DataOf<S>& data, int i) {
+  using std::abs;
+  return abs(data.leg_axis[i].dot(pus.slider_axis)) < data.hooke_sine(i) ? Status::singular_slider
+                                                                         : Status::singular_hooke_joint;
 }
 
 inline bool valid_stroke(const PusLeg&, double) { return true; }

@@ -34,17 +34,19 @@ inline LegLayout layout(const RusLeg&) {
 // lambda = atan2(B, A) - branch acos(E / rho), rho^2 = A^2 + B^2: the root
 // whose rod leans along the crank tip's path as at home, on (-pi, pi]. Its
 // cosine and sine, formed directly, in c and s; false where no root is.
-inline bool crank_angle(const RusLeg& rus, const Vec3& base, const Vec3& ball, double& c, double& s) {
-  const Vec3 d = ball - base;
-  const double A = d.dot(rus.crank_radial);
-  const double B = d.dot(rus.crank_tangent);
+template <typename S>
+bool crank_angle(const RusLeg& rus, const Vec3& base, const Vec3Of<S>& ball, S& c, S& s) {
+  using std::sqrt;
+  const Vec3Of<S> d = ball - base;
+  const S A = d.dot(rus.crank_radial);
+  const S B = d.dot(rus.crank_tangent);
   const double crank_squared = rus.crank_along * rus.crank_along + rus.crank_radius * rus.crank_radius;
-  const double E =
+  const S E =
       0.5 * (d.squaredNorm() + crank_squared - rus.rod_length * rus.rod_length) - rus.crank_along * d.dot(rus.motor_axis);
-  const double rho_squared = A * A + B * B;
-  const double discriminant = rho_squared - E * E;
+  const S rho_squared = A * A + B * B;
+  const S discriminant = rho_squared - E * E;
   if (!(discriminant >= 0.0) || !(rho_squared > 0.0)) return false;
-  const double root = rus.branch * std::sqrt(discriminant);
+  const S root = rus.branch * sqrt(discriminant);
   c = (A * E + B * root) / rho_squared;
   s = (B * E - A * root) / rho_squared;
   return true;
@@ -85,7 +87,7 @@ inline RusLeg resolve(const RusLeg&, const LegParameters& p, const std::string& 
   // The crank's column over the crank's radius, the Hooke joint's over the rod's length.
   rus.condition_scale = Vec3(1.0 / rus.crank_radius, 1.0 / rus.rod_length, 1.0 / rus.rod_length);
   rus.condition_scale_inverse = rus.condition_scale.cwiseInverse();
-  if (p.rod_length && !crank_angle(rus, p.base, ball, rus.cos_home, rus.sin_home)) {
+  if (p.rod_length && !crank_angle<double>(rus, p.base, ball, rus.cos_home, rus.sin_home)) {
     reject(key + ".rod_length", "cannot reach the ball joint from the crank tip's circle at home", rus.rod_length);
   }
   rus.home_stroke = std::atan2(rus.sin_home, rus.cos_home);
@@ -102,13 +104,14 @@ inline RusLeg resolve(const RusLeg&, const LegParameters& p, const std::string& 
 }
 
 // The crank tip at the stroke whose angle has cosine c and sine s.
-inline Vec3 crank_tip_at(const RusLeg& rus, const Vec3& base, double c, double s) {
+template <typename S>
+Vec3Of<S> crank_tip_at(const RusLeg& rus, const Vec3& base, const S& c, const S& s) {
   return base + rus.crank_along * rus.motor_axis + c * rus.crank_radial + s * rus.crank_tangent;
 }
 
 // The rod's axis at home, from the crank tip at the home stroke to the ball joint.
 inline Vec3 home_axis(const RusLeg& rus, const std::string&, const Leg& leg, const Vec3& ball, const Vec3&) {
-  return (ball - crank_tip_at(rus, leg.base, rus.cos_home, rus.sin_home)).normalized();
+  return (ball - crank_tip_at<double>(rus, leg.base, rus.cos_home, rus.sin_home)).normalized();
 }
 
 // Its bodies' masses, and which of their terms in the chain's recursion are
@@ -124,27 +127,30 @@ inline constexpr bool carrier_turns(const RusLeg&) { return true; }
 
 // eq. (9)-(10): the crank angle (crank_angle), the crank tip there and the
 // rod's axis; the crank's turn from home, Rot(a, lambda - lambda_home).
-inline Status close_loop(const RusLeg& rus, const Leg& leg, double degenerate, const Vec3& ball, Vec3& hooke_centre,
-                         Vec3& axis, double& stroke, Mat3& carrier) {
-  double c = 1.0, s = 0.0;
+template <typename S>
+Status close_loop(const RusLeg& rus, const Leg& leg, double degenerate, const Vec3Of<S>& ball,
+                  Vec3Of<S>& hooke_centre, Vec3Of<S>& axis, S& stroke, Mat3Of<S>& carrier) {
+  S c(1.0), s(0.0);
   if (!crank_angle(rus, leg.base, ball, c, s)) return Status::unreachable_crank;
   stroke = detail::fast_atan2(s, c);
   hooke_centre = crank_tip_at(rus, leg.base, c, s);
   // Rot(a, lambda - lambda_home)
-  detail::rotation(rus.motor_axis, c * rus.cos_home + s * rus.sin_home, s * rus.cos_home - c * rus.sin_home, carrier);
-  const Vec3 rod = ball - hooke_centre;
-  const double length = rod.norm();
+  detail::rotation(rus.motor_axis, S(c * rus.cos_home + s * rus.sin_home), S(s * rus.cos_home - c * rus.sin_home),
+                   carrier);
+  const Vec3Of<S> rod = ball - hooke_centre;
+  const S length = rod.norm();
   if (!(length > degenerate)) return Status::degenerate_leg;
   axis = rod / length;
   return Status::ok;
 }
 
 // crank about the base point, turned with the motor; cross and rod at the tip.
-inline void place_bodies(const RusLeg& rus, const Leg& leg, const Vec3& hooke_centre, const Vec3&, const Vec3& n,
-                         const Vec3& second, const Mat3& carrier, LegChain& c) {
-  c.origin[0] = leg.base;
+template <typename S>
+void place_bodies(const RusLeg& rus, const Leg& leg, const Vec3Of<S>& hooke_centre, const Vec3Of<S>&,
+                  const Vec3Of<S>& n, const Vec3Of<S>& second, const Mat3Of<S>& carrier, ChainOf<S, kLegBodies>& c) {
+  c.origin[0] = leg.base.cast<S>();
   c.origin[1] = c.origin[2] = hooke_centre;
-  c.axis[0] = rus.motor_axis;
+  c.axis[0] = rus.motor_axis.cast<S>();
   c.axis[1].noalias() = carrier * leg.hooke_axis;
   c.axis[2] = second;
   place_rigid_body(c, 0, leg.masses.rotational[0], carrier, rus.crank_body.com, rus.crank_body.inertia);
@@ -166,7 +172,8 @@ inline LegInertialBodies inertial_bodies(const RusLeg& rus) {
 // The eq. (14) matrix with the crank's column over the crank's radius and
 // the Hooke joint's over the rod's length: its part along n is then the
 // cosine between the rod and the crank tip's path.
-inline double leg_condition(const RusLeg& rus, const Data& data, int i) {
+template <typename S>
+S leg_condition(const RusLeg& rus, const DataOf<S>& data, int i) {
   return detail::scaled_condition(data.leg_system[i], data.leg_system_inverse[i], rus.condition_scale,
                                   rus.condition_scale_inverse);
 }
@@ -174,10 +181,12 @@ inline double leg_condition(const RusLeg& rus, const Data& data, int i) {
 // Singular with the rod along the Hooke joint's first axis (sin psi = 0) or
 // perpendicular to the crank tip's path (crank and rod in one plane through
 // the motor axis): the nearer of the two to zero.
-inline Status singular_status(const RusLeg& rus, const Data& data, int i) {
-  const Vec3 path = rus.motor_axis.cross(data.hooke_centre[i] - data.leg[i].origin[0]) / rus.crank_radius;
-  return std::abs(path.dot(data.leg_axis[i])) < data.hooke_sine(i) ? Status::singular_crank
-                                                                   : Status::singular_hooke_joint;
+template <typename S>
+Status singular_status(const RusLeg& rus, const DataOf<S>& data, int i) {
+  using std::abs;
+  const Vec3Of<S> path = rus.motor_axis.cast<S>().cross(data.hooke_centre[i] - data.leg[i].origin[0]) / rus.crank_radius;
+  return abs(path.dot(data.leg_axis[i])) < data.hooke_sine(i) ? Status::singular_crank
+                                                              : Status::singular_hooke_joint;
 }
 
 inline bool valid_stroke(const RusLeg&, double) { return true; }

@@ -65,23 +65,25 @@ inline constexpr bool carrier_turns(const UpsLeg&) { return false; }
 // eq. (9)-(10): the leg's axis n and stroke lambda32 = |A4 - A1| - closed
 // length, from the ball joint A4. `degenerate`: the length below which the
 // leg has no axis.
-inline Status close_loop(const UpsLeg& ups, const Leg& leg, double degenerate, const Vec3& ball, Vec3& hooke_centre,
-                         Vec3& axis, double& stroke, Mat3&) {
-  const Vec3 d = ball - leg.base;
-  const double length = d.norm();
+template <typename S>
+Status close_loop(const UpsLeg& ups, const Leg& leg, double degenerate, const Vec3Of<S>& ball,
+                  Vec3Of<S>& hooke_centre, Vec3Of<S>& axis, S& stroke, Mat3Of<S>&) {
+  const Vec3Of<S> d = ball - leg.base;
+  const S length = d.norm();
   if (!(length > degenerate)) return Status::degenerate_leg;
-  hooke_centre = leg.base;
+  hooke_centre = leg.base.cast<S>();
   axis = d / length;
   stroke = length - ups.closed_length;
   return Status::ok;
 }
 
 // The bodies at the pose: `second` is the cross's second axis Rot(u, phi10) w0.
-inline void place_bodies(const UpsLeg& ups, const Leg& leg, const Vec3& hooke_centre, const Vec3& ball,
-                         const Vec3& n, const Vec3& second, const Mat3&, LegChain& c) {
+template <typename S>
+void place_bodies(const UpsLeg& ups, const Leg& leg, const Vec3Of<S>& hooke_centre, const Vec3Of<S>& ball,
+                  const Vec3Of<S>& n, const Vec3Of<S>& second, const Mat3Of<S>&, ChainOf<S, kLegBodies>& c) {
   c.origin[0] = c.origin[1] = hooke_centre;
   c.origin[2] = ball - ups.piston_length * n;  // A3
-  c.axis[0] = leg.hooke_axis;
+  c.axis[0] = leg.hooke_axis.cast<S>();
   c.axis[1] = second;
   c.axis[2] = n;
   c.com[0].setZero();
@@ -104,12 +106,14 @@ inline LegInertialBodies inertial_bodies(const UpsLeg& ups) {
 
 // The singularity measure of the leg's eq. (14) matrix [u x n, w x n, n],
 // whose singular values are (sin psi, 1, 1).
-inline double leg_condition(const UpsLeg&, const Data& data, int i) {
+template <typename S>
+S leg_condition(const UpsLeg&, const DataOf<S>& data, int i) {
   return detail::isotropic_but_one_condition(data.hooke_sine(i));
 }
 
 // Singular only with its axis along the Hooke joint's first axis.
-inline Status singular_status(const UpsLeg&, const Data&, int) { return Status::singular_hooke_joint; }
+template <typename S>
+Status singular_status(const UpsLeg&, const DataOf<S>&, int) { return Status::singular_hooke_joint; }
 
 // A stroke the leg can take: one that leaves it a length.
 inline bool valid_stroke(const UpsLeg& ups, double stroke) { return stroke + ups.closed_length > 0.0; }
