@@ -32,6 +32,10 @@ What is timed (see docs/performance.md):
 * ``cpp_rus_stewart_ns``, ``cpp_delta_ns`` (and the same keys of the other
   builds): bench_core's pipeline per sample for examples/rus_stewart.toml
   and examples/delta.toml (RUS legs), each checked to be its preset.
+* ``cpp_batch_ns``, ``cpp_stewart_batch_ns`` (and the same keys of the
+  other builds): bench_core's ``run_batch`` of the actuator outputs on one
+  thread per sample, paper and Gough–Stewart, which takes the samples in
+  packs of one vector register's width (src/pack.hpp).
 * ``cpp_forward_dynamics_ns``, ``cpp_stewart_forward_dynamics_ns``,
   ``rk4_step_ns``, ``stewart_rk4_step_ns``: bench_core's forward dynamics
   and RK4 step of 1 ms (-march=native build), paper and Gough–Stewart.
@@ -513,6 +517,8 @@ def main():
             result[f"{name}_stewart_stages_ns"] = {k[8:]: v for k, v in stages.items() if k.startswith("stewart_")}
             result[f"{name}_rus_stewart_ns"] = cpp["rus_stewart_pipeline_ns"]
             result[f"{name}_delta_ns"] = cpp["delta_pipeline_ns"]
+            result[f"{name}_batch_ns"] = cpp["batch_ns"]
+            result[f"{name}_stewart_batch_ns"] = cpp["stewart_batch_ns"]
     if args.cpp:  # the equations of motion in the -march=native build
         result.update(cpp_forward_dynamics_ns=result["cpp_stages_ns"]["forward_dynamics"],
                       cpp_stewart_forward_dynamics_ns=result["cpp_stewart_stages_ns"]["forward_dynamics"],
@@ -572,6 +578,11 @@ def main():
         ("C++ pipeline, default flags", result.get("cpp_portable_pipeline_ns"), "ns/sample", ""),
         ("C++ pipeline, x86-64-v3 build", result.get("cpp_x86_64_v3_pipeline_ns"), "ns/sample", ""),
         ("C++ pipeline, x86-64-v4 build", result.get("cpp_x86_64_v4_pipeline_ns"), "ns/sample", ""),
+        ("C++ batch, actuator outputs, one thread, -march=native", result.get("cpp_batch_ns"), "ns/sample", "<= 120"),
+        ("C++ batch, x86-64-v3 build", result.get("cpp_x86_64_v3_batch_ns"), "ns/sample", ""),
+        ("C++ Gough-Stewart batch, one thread, -march=native", result.get("cpp_stewart_batch_ns"), "ns/sample",
+         "<= 300"),
+        ("C++ Gough-Stewart batch, x86-64-v3 build", result.get("cpp_x86_64_v3_stewart_batch_ns"), "ns/sample", ""),
     ]
     for member, stages in (("", "cpp_stages_ns"), ("Gough-Stewart ", "cpp_stewart_stages_ns")):
         if member:

@@ -1,4 +1,5 @@
-// Times the paradyn core per sample: the whole pipeline (evaluate), each
+// Times the paradyn core per sample: the whole pipeline (evaluate), the
+// batch of the actuators' outputs on one thread (run_batch, in packs), each
 // stage alone, Newton-Euler and the diagnostics, over random samples inside
 // the workspace, and the equations of motion (forward dynamics, one RK4 step
 // of 1 ms) under each sample's own actuator forces, for the paper's robot and
@@ -282,6 +283,39 @@ class Bench {
     return {median(ns), percentile(single, 0.99)};
   }
 
+  // ns per sample of run_batch on one thread for the actuators' outputs,
+  // the batch path that takes the samples in packs (batch.cpp).
+  double batch() {
+    const std::vector<std::string> names = {"stroke", "stroke_rate", "stroke_accel", "force", "power"};
+    const std::vector<const Output*> outputs = select_outputs(model_, Method::virtual_powers, &names);
+    const size_t n = samples_.q.size();
+    const int k = model_.coordinates();
+    std::vector<double> q, qd, qdd;
+    for (size_t s = 0; s < n; ++s) {
+      q.insert(q.end(), samples_.q[s].data(), samples_.q[s].data() + k);
+      qd.insert(qd.end(), samples_.qd[s].data(), samples_.qd[s].data() + k);
+      qdd.insert(qdd.end(), samples_.qdd[s].data(), samples_.qdd[s].data() + k);
+    }
+    std::vector<std::vector<double>> values(outputs.size());
+    std::vector<BatchColumn> columns;
+    for (size_t c = 0; c < outputs.size(); ++c) {
+      values[c].resize(n * outputs[c]->size(model_));
+      columns.push_back({outputs[c], values[c].data(), outputs[c]->size(model_)});
+    }
+    std::vector<double> ns;
+    for (int pass = -1; pass < passes_; ++pass) {
+      const Clock::time_point t0 = Clock::now();
+      const BatchResult result = run_batch(model_, columns, BatchOptions{}, q.data(), qd.data(), qdd.data(), n, 1);
+      if (pass >= 0) ns.push_back(1e9 * seconds(Clock::now() - t0) / static_cast<double>(n));
+      if (result.failure.status != Status::ok) {
+        std::fprintf(stderr, "bench_core: the batch failed at sample %zu: %s\n", result.failure.index,
+                     describe(result.failure.status));
+        std::exit(1);
+      }
+    }
+    return median(ns);
+  }
+
   double checksum() const { return checksum_; }
 
  private:
@@ -407,17 +441,19 @@ std::string bench_member(const Model& model, size_t n, int passes, const std::st
     rk4_step(model, d, q_step[i % kBlock], qd_step[i % kBlock], f[i], kStep);
   });
   const auto [t_pipeline, t_p99] = bench.pipeline();
+  const double t_batch = bench.batch();
   checksum += bench.checksum();
   char text[1024];
   std::snprintf(text, sizeof text,
                 "\"%spipeline_ns\": %.1f, \"%spipeline_p99_ns\": %.1f, \"%spositions_ns\": %.1f, "
                 "\"%svelocities_ns\": %.1f, \"%saccelerations_ns\": %.1f, \"%svirtual_velocities_ns\": %.1f, "
                 "\"%sinverse_dynamics_ns\": %.1f, \"%snewton_euler_ns\": %.1f, \"%sdiagnostics_ns\": %.1f, "
-                "\"%sforward_dynamics_ns\": %.1f, \"%srk4_step_ns\": %.1f, \"%sregressor_ns\": %.1f",
+                "\"%sforward_dynamics_ns\": %.1f, \"%srk4_step_ns\": %.1f, \"%sregressor_ns\": %.1f, "
+                "\"%sbatch_ns\": %.1f",
                 prefix.c_str(), t_pipeline, prefix.c_str(), t_p99, prefix.c_str(), t_pos, prefix.c_str(), t_vel,
                 prefix.c_str(), t_acc, prefix.c_str(), t_virt, prefix.c_str(), t_dyn, prefix.c_str(), t_newton,
                 prefix.c_str(), t_diag, prefix.c_str(), t_forward, prefix.c_str(), t_rk4, prefix.c_str(),
-                t_regressor);
+                t_regressor, prefix.c_str(), t_batch);
   return text;
 }
 

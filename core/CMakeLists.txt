@@ -163,6 +163,7 @@ if(PARADYN_BUILD_TESTS)
     tests/test_batch.cpp
     tests/test_regressor.cpp
     tests/test_derivatives.cpp
+    tests/test_pack.cpp
   )
   target_link_libraries(paradyn_tests PRIVATE paradyn GTest::gtest_main Threads::Threads)
   include(GoogleTest)

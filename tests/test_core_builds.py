@@ -4,6 +4,7 @@ large output buffers."""
 import importlib
 import json
 import os
+import pathlib
 import subprocess
 import sys
 
@@ -69,6 +70,40 @@ def test_every_build_gives_the_baseline_results_to_round_off():
                 # condition number amplifies it.
                 scale = max(1.0, np.abs(theirs).max())
                 assert np.abs(ours - theirs).max() <= 1e-10 * scale, (build, key, name)
+
+
+# In a child process per build: every preset's batch of the outputs that go
+# through the stages in packs of samples (core/src/batch.cpp), against the
+# same samples one at a time (asked with ball_joint, which packs do not give).
+PACKS = """
+import json
+import numpy as np
+import paradyn
+names = ("stroke", "stroke_rate", "stroke_accel", "force", "power", "jacobian", "jacobian_cond", "leg_cond")
+worst = {{}}
+for path in {presets!r}:
+    robot = paradyn.Robot.from_config(path)
+    rng = np.random.default_rng(5)
+    q = robot.home + rng.uniform(-0.02, 0.02, (203, len(robot.home)))
+    qd, qdd = rng.uniform(-1.0, 1.0, q.shape), rng.uniform(-2.0, 2.0, q.shape)
+    packed = robot.evaluate(q, qd, qdd, outputs=names)
+    alone = robot.evaluate(q, qd, qdd, outputs=names + ("ball_joint",))
+    worst[path] = max(float(np.max(np.abs(np.asarray(packed[n]) - np.asarray(alone[n])) /
+                                   (1.0 + np.abs(np.asarray(alone[n]))))) for n in names)
+print(json.dumps({{"build": paradyn._core.build, "worst": worst}}))
+"""
+
+
+def test_packs_of_samples_give_the_one_sample_results_in_every_build():
+    presets = sorted(str(p) for p in (pathlib.Path(__file__).resolve().parents[1] / "examples").glob("*.toml"))
+    assert len(presets) >= 7
+    for build in runnable_builds():
+        done = subprocess.run([sys.executable, "-c", PACKS.format(presets=presets)],
+                              env=dict(os.environ, PARADYN_CORE=build), capture_output=True, text=True, check=True)
+        result = json.loads(done.stdout)
+        assert result["build"] == "_core_" + build
+        for path, worst in result["worst"].items():
+            assert worst <= 1e-11, (build, path, worst)
 
 
 def test_a_build_named_in_the_environment_is_checked():

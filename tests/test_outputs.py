@@ -8,13 +8,20 @@ import paradyn
 
 
 def test_subset_has_the_values_of_the_full_batch(paper_robot, rng):
+    """Bit for bit, but where the subset goes through the stages in packs of
+    samples (an actuator's and the singularity measures' outputs): to
+    round-off there, as docs/python-api.md says."""
     q, qd, qdd = random_motion(rng, paper_robot.home_height, 500)
     full = paper_robot.evaluate(q, qd, qdd, method="newton_euler")
-    for names in (("force",), ("force", "power", "jacobian_cond"), ("ball_force", "leg_rotation")):
+    for names, packed in ((("force",), True), (("force", "power", "jacobian_cond"), True),
+                          (("ball_force", "leg_rotation"), False), (("force", "ball_joint"), False)):
         part = paper_robot.evaluate(q, qd, qdd, method="newton_euler", outputs=names)
         assert set(part) == {"t", "q", "qd", "qdd", *names}
         for name in names:
-            assert part[name].tobytes() == full[name].tobytes(), name
+            if packed:
+                assert np.all(np.abs(part[name] - full[name]) <= 1e-12 * (1.0 + np.abs(full[name]))), name
+            else:
+                assert part[name].tobytes() == full[name].tobytes(), name
 
 
 def test_outputs_are_the_documented_ones(paper_robot, rng):

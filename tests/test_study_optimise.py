@@ -104,8 +104,10 @@ def test_the_best_design_is_a_config_that_gives_its_recorded_numbers(optimised):
     config = paradyn.load_config(out / "best.toml")
     robot = paradyn.Robot.from_config(config)
     res = robot.run(MotionSource(config.trajectory, robot).whole())
-    assert np.abs(res.power).max() == rows["peak_power"][best]
-    assert np.abs(res.force).max() == rows["peak_force"][best]
+    # The study's batch of actuator outputs goes in packs of samples: its
+    # numbers are a run's of every output to round-off (docs/python-api.md).
+    assert np.abs(res.power).max() == pytest.approx(rows["peak_power"][best], rel=1e-12)
+    assert np.abs(res.force).max() == pytest.approx(rows["peak_force"][best], rel=1e-12)
     document = tomllib.loads((out / "best.toml").read_text(encoding="utf-8"))
     assert document["platform"]["mass"] == rows["platform.mass"][best]
     assert document["geometry"]["base_radius"] == rows["geometry.base_radius"][best]

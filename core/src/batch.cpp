@@ -2,11 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <iterator>
 #include <stdexcept>
 
+#include "accelerations.hpp"
+#include "inverse_dynamics.hpp"
+#include "pack.hpp"
 #include "paradyn/energy.hpp"
 #include "paradyn/parallel.hpp"
 #include "paradyn/regressor.hpp"
+#include "positions.hpp"
+#include "velocities.hpp"
 
 namespace paradyn {
 namespace {
@@ -401,14 +408,95 @@ void undefined_reactions(int legs, Reactions& reactions) {
 
 }  // namespace
 
+// The samples of a batch through the stages W at a time, one per lane of a
+// pack (pack.hpp). Their outputs are those read from the fields of Data that
+// copy_lane() fills; the members, those of k coordinates compiled for it
+// (the paper's robot and the others of three, the platforms of six).
+struct SamplePacks {
+  static constexpr int kWidth = kPackWidth;
+  using P = Pack<kWidth>;
+  static constexpr const char* kOutputs[] = {"lambda_D",    "stroke",   "stroke_rate", "stroke_accel", "phi10",
+                                             "phi21",       "force",    "friction",    "power",        "jacobian",
+                                             "generalized_force", "jacobian_cond", "leg_cond"};
+  static bool serves(const Model& model, const Output& output) {
+    const int k = model.coordinates();
+    return (k == 3 || k == 6) && std::any_of(std::begin(kOutputs), std::end(kOutputs),
+                                             [&](const char* name) { return std::strcmp(name, output.name) == 0; });
+  }
+
+  explicit SamplePacks(const Model& model) : data(model) {}
+  DataOf<P> data;
+
+  // Samples s..s+W-1 through positions to inverse dynamics; false where one
+  // of them would not be a regular sample of evaluate() (non-finite input,
+  // a failure, a singularity, a non-finite result): those go one by one.
+  bool run(const Model& model, const double* q, const double* qd, const double* qdd, std::size_t s) {
+    return model.coordinates() == 3 ? run_k<3>(model, q, qd, qdd, s) : run_k<6>(model, q, qd, qdd, s);
+  }
+
+  // Lane l's results into `out`, as evaluate() leaves a regular sample's.
+  void copy_lane(int l, Data& out) const {
+    const VecXOf<P>* from[] = {&data.q,        &data.qd,          &data.qdd,   &data.stroke,
+                               &data.phi10,    &data.phi21,       &data.stroke_rate, &data.stroke_accel,
+                               &data.generalized_force, &data.force, &data.friction, &data.power,
+                               &data.leg_condition};
+    VecX* to[] = {&out.q,          &out.qd,    &out.qdd,      &out.stroke, &out.phi10, &out.phi21, &out.stroke_rate,
+                  &out.stroke_accel, &out.generalized_force, &out.force, &out.friction, &out.power,
+                  &out.leg_condition};
+    for (std::size_t f = 0; f < std::size(from); ++f) {
+      for (Eigen::Index i = 0; i < from[f]->size(); ++i) (*to[f])(i) = (*from[f])(i)[l];
+    }
+    for (Eigen::Index r = 0; r < data.jacobian.rows(); ++r)
+      for (Eigen::Index c = 0; c < data.jacobian.cols(); ++c) out.jacobian(r, c) = data.jacobian(r, c)[l];
+    out.jacobian_condition = data.jacobian_condition[l];
+    out.failed_leg = -1;
+    out.stage = Stage::dynamics;
+  }
+
+ private:
+  template <int K>
+  bool run_k(const Model& model, const double* q, const double* qd, const double* qdd, std::size_t s) {
+    using Vector = Eigen::Matrix<P, K, 1>;
+    Vector pq, pqd, pqdd;
+    bool finite = true;
+    for (int l = 0; l < kWidth; ++l) {
+      const std::size_t offset = (s + static_cast<std::size_t>(l)) * K;
+      for (int j = 0; j < K; ++j) {
+        pq(j).set(l, q[offset + j]);
+        pqd(j).set(l, qd[offset + j]);
+        pqdd(j).set(l, qdd[offset + j]);
+        finite &= std::isfinite(q[offset + j]) && std::isfinite(qd[offset + j]) && std::isfinite(qdd[offset + j]);
+      }
+    }
+    if (!finite || stages::positions<P, K>(model, data, pq) != Status::ok ||
+        stages::velocities<P, K>(model, data, pqd) != Status::ok ||
+        stages::accelerations<P, K>(model, data, pqdd) != Status::ok) {
+      return false;
+    }
+    stages::inverse_dynamics<P, K>(model, data);
+    for (int i = 0; i < K; ++i) {  // evaluate()'s non_finite_result
+      for (int l = 0; l < kWidth; ++l) {
+        finite &= std::isfinite(data.power(i)[l]) && std::isfinite(data.stroke_accel(i)[l]);
+      }
+    }
+    return finite;
+  }
+};
+
 Batch::Batch(const Model& model, std::vector<BatchColumn> columns, BatchOptions options)
     : model_(model), columns_(std::move(columns)), options_(options), data_(model) {
+  bool packed = !options_.limits;
   for (const BatchColumn& c : columns_) {
     reactions_ |= c.output->needs == OutputNeeds::reactions;
     diagnostics_ |= c.output->needs == OutputNeeds::diagnostics;
     virtual_rates_ |= c.output->needs == OutputNeeds::virtual_rates || c.output->needs == OutputNeeds::regressor;
+    packed &= SamplePacks::serves(model_, *c.output);
   }
+  if (packed) packs_ = std::make_unique<SamplePacks>(model_);
 }
+
+Batch::~Batch() = default;
+Batch::Batch(Batch&&) noexcept = default;
 
 Status Batch::evaluate(VectorRef q, VectorRef qd, VectorRef qdd, std::size_t index) {
   Status status = paradyn::evaluate(model_, data_, q, qd, qdd);
@@ -443,22 +531,39 @@ bool Batch::run(const double* q, const double* qd, const double* qdd, std::size_
                 bool* violated) {
   const Eigen::Index k = model_.coordinates();
   using Row = Eigen::Map<const Eigen::VectorXd>;
-  for (std::size_t s = begin; s < end; ++s) {
-    const std::size_t offset = s * static_cast<std::size_t>(k);
-    evaluate(Row(q + offset, k), Row(qd + offset, k), Row(qdd + offset, k), s);
-    if (!kept_) return false;
-    if (options_.limits) {
-      limit_values(model_, *options_.limits, data_, diagnostics_values_, !singular_, limit_values_);
-      limit_report_.add(static_cast<long>(s), limit_values_);
-      if (violated) violated[s] = limit_values_.violated;
+  constexpr std::size_t width = SamplePacks::kWidth;
+  for (std::size_t s = begin; s < end;) {
+    const bool whole_pack = packs_ && end - s >= width;
+    if (whole_pack && packs_->run(model_, q, qd, qdd, s)) {
+      singular_ = false;
+      kept_ = true;
+      for (int l = 0; l < static_cast<int>(width); ++l, ++s) {
+        packs_->copy_lane(l, data_);
+        finish_sample(s, violated);
+      }
+      continue;
     }
-    for (BatchColumn& c : columns_) {
-      double* values = c.data + s * c.size;
-      write(*c.output, values);
-      if (!singular_ && c.first_not_finite > s && !all_finite(values, c.size)) c.first_not_finite = s;
+    for (const std::size_t stop = whole_pack ? s + width : s + 1; s < stop; ++s) {
+      const std::size_t offset = s * static_cast<std::size_t>(k);
+      evaluate(Row(q + offset, k), Row(qd + offset, k), Row(qdd + offset, k), s);
+      if (!kept_) return false;
+      finish_sample(s, violated);
     }
   }
   return true;
+}
+
+void Batch::finish_sample(std::size_t s, bool* violated) {
+  if (options_.limits) {
+    limit_values(model_, *options_.limits, data_, diagnostics_values_, !singular_, limit_values_);
+    limit_report_.add(static_cast<long>(s), limit_values_);
+    if (violated) violated[s] = limit_values_.violated;
+  }
+  for (BatchColumn& c : columns_) {
+    double* values = c.data + s * c.size;
+    write(*c.output, values);
+    if (!singular_ && c.first_not_finite > s && !all_finite(values, c.size)) c.first_not_finite = s;
+  }
 }
 
 BatchResult run_batch(const Model& model, const std::vector<BatchColumn>& columns, BatchOptions options,

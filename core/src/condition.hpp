@@ -22,7 +22,7 @@ typename Matrix::Scalar scaled_condition(const Matrix& a, const Inverse& a_inver
   const S norm = (a * scale.asDiagonal()).norm();
   const S inverse_norm = (scale_inverse.asDiagonal() * a_inverse).norm();
   const S kappa = norm * inverse_norm / K;
-  return kappa <= std::numeric_limits<double>::max() ? kappa : S(std::numeric_limits<double>::infinity());
+  return select(kappa <= std::numeric_limits<double>::max(), kappa, S(std::numeric_limits<double>::infinity()));
 }
 
 // The same number for a 3 x 3 matrix with the singular values (s, 1, 1):
@@ -31,7 +31,7 @@ template <typename S>
 S isotropic_but_one_condition(const S& s) {
   using std::sqrt;
   const S kappa = sqrt((2.0 + s * s) * (2.0 + 1.0 / (s * s))) / 3.0;
-  return kappa <= std::numeric_limits<double>::max() ? kappa : S(std::numeric_limits<double>::infinity());
+  return select(kappa <= std::numeric_limits<double>::max(), kappa, S(std::numeric_limits<double>::infinity()));
 }
 
 }  // namespace paradyn::detail

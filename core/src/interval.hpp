@@ -16,6 +16,8 @@
 
 #include <Eigen/Core>
 
+#include "rotation.hpp"
+
 namespace paradyn::interval {
 
 // Bounds smaller than this in magnitude are rounded out to it: it keeps
@@ -120,6 +122,10 @@ inline Interval sin(Interval a) {
 }
 
 }  // namespace paradyn::interval
+
+// An interval encloses its values (rotation.hpp writes its diagonal for it).
+template <>
+struct paradyn::detail::is_enclosure<paradyn::interval::Interval> : std::true_type {};
 
 // Intervals as an Eigen scalar, for the stages templated on theirs: no
 // vectorisation, and only the arithmetic above.

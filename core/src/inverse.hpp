@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 #include "paradyn/types.hpp"
@@ -16,6 +17,9 @@ namespace paradyn::detail {
 template <int K, typename S>
 Eigen::Matrix<S, K, K> inverse(const Eigen::Matrix<S, K, K>& a) {
   using std::abs;
+  // One sample's scalar compares to a bool; a pack of samples (pack.hpp)
+  // lane by lane, and pivots each lane on its own rows.
+  constexpr bool one_sample = std::is_same_v<decltype(std::declval<S>() > std::declval<S>()), bool>;
   if constexpr (K <= 4) {
     return a.inverse();
   } else {
@@ -23,11 +27,24 @@ Eigen::Matrix<S, K, K> inverse(const Eigen::Matrix<S, K, K>& a) {
     Eigen::Matrix<S, K, 2 * K, Eigen::RowMajor> augmented;
     augmented << a, Eigen::Matrix<S, K, K>::Identity();
     for (int c = 0; c < K; ++c) {
-      int pivot = c;
-      for (int r = c + 1; r < K; ++r) {
-        if (abs(augmented(r, c)) > abs(augmented(pivot, c))) pivot = r;
+      if constexpr (one_sample) {
+        int pivot = c;
+        for (int r = c + 1; r < K; ++r) {
+          if (abs(augmented(r, c)) > abs(augmented(pivot, c))) pivot = r;
+        }
+        if (pivot != c) augmented.row(c).swap(augmented.row(pivot));
+      } else {
+        // Row c takes each larger row in turn: it ends the largest, the
+        // first of equals, as above; the rows below it keep their values.
+        for (int r = c + 1; r < K; ++r) {
+          const auto larger = abs(augmented(r, c)) > abs(augmented(c, c));
+          for (int j = c; j < 2 * K; ++j) {
+            const S row_c = augmented(c, j);
+            augmented(c, j) = select(larger, augmented(r, j), row_c);
+            augmented(r, j) = select(larger, row_c, augmented(r, j));
+          }
+        }
       }
-      if (pivot != c) augmented.row(c).swap(augmented.row(pivot));
       augmented.row(c) *= 1.0 / augmented(c, c);
       for (int r = 0; r < K; ++r) {
         if (r != c) augmented.row(r) -= augmented(r, c) * augmented.row(c);

@@ -1,5 +1,6 @@
 // The batch's policy: what a sample's outputs are for each status.
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -26,8 +27,9 @@ Model one_leg_robot() {
 struct Columns {
   std::vector<std::vector<double>> values;
   std::vector<BatchColumn> columns;
-  Columns(const Model& model, size_t samples) {
-    const std::vector<const Output*> every = select_outputs(model, Method::newton_euler, nullptr);
+  // Every output of Newton-Euler, or those named.
+  Columns(const Model& model, size_t samples, const std::vector<std::string>* names = nullptr) {
+    const std::vector<const Output*> every = select_outputs(model, Method::newton_euler, names);
     values.resize(every.size());
     for (size_t c = 0; c < every.size(); ++c) {
       values[c].assign(samples * every[c]->size(model), -7.0);  // never a value of theirs
@@ -152,6 +154,84 @@ TEST(Batch, ThreadsGiveTheOneThreadResultsAndTheEarliestFailure) {
   const BatchResult failed = run_batch(model, two.columns, BatchOptions{}, q.data(), qd.data(), qdd.data(), n, 2);
   EXPECT_EQ(failed.failure.index, 700u);
   EXPECT_EQ(failed.failure.status, Status::non_finite_input);
+}
+
+// The outputs a batch computes over packs of samples (batch.cpp).
+const std::vector<std::string> kPackOutputs = {"stroke", "stroke_rate", "stroke_accel", "phi10",
+                                               "phi21",  "force",       "power",        "jacobian",
+                                               "generalized_force", "jacobian_cond", "leg_cond"};
+
+TEST(Batch, PacksOfSamplesGiveEachSampleItsOwnValuesAndStatus) {
+  testing::Random random(81);
+  for (const auto kind : testing::kKinds) {
+    const Model model(random.member(kind));
+    const int k = model.coordinates();
+    const size_t n = 23;  // five packs and a tail of three
+    std::vector<double> q, qd, qdd;
+    for (size_t s = 0; s < n; ++s) {
+      const testing::Motion m = testing::random_motion(random, model);
+      for (int j = 0; j < k; ++j) {
+        q.push_back(m.q0(j));
+        qd.push_back(m.qd0(j));
+        qdd.push_back(m.qdd0(j));
+      }
+    }
+    for (bool with_pinned_output : {false, true}) {
+      // With an output that packs do not give, every sample goes alone.
+      std::vector<std::string> names = kPackOutputs;
+      if (with_pinned_output) names.push_back("ball_joint");
+      Columns batch(model, n, &names);
+      const BatchResult result =
+          run_batch(model, batch.columns, BatchOptions{}, q.data(), qd.data(), qdd.data(), n, 1);
+      ASSERT_EQ(result.failure.status, Status::ok) << testing::kind_name(kind);
+      for (size_t s = 0; s < n; ++s) {
+        const Eigen::Map<const VecX> qs(q.data() + s * k, k), qds(qd.data() + s * k, k), qdds(qdd.data() + s * k, k);
+        Batch alone(model, batch.columns, BatchOptions{});
+        ASSERT_EQ(alone.evaluate(qs, qds, qdds), Status::ok);
+        for (const BatchColumn& c : batch.columns) {
+          std::vector<double> expected(c.size);
+          alone.write(*c.output, expected.data());
+          const std::vector<double>& values = batch.of(c.output->name);
+          for (size_t v = 0; v < c.size; ++v) {
+            EXPECT_NEAR(values[s * c.size + v], expected[v], 1e-12 * (1.0 + std::abs(expected[v])))
+                << testing::kind_name(kind) << " sample " << s << " " << c.output->name;
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(Batch, PackWithASingularOrFailingSampleGoesOneByOne) {
+  const Model model;
+  const size_t n = 12;
+  std::vector<double> q, qd(3 * n, 0.1), qdd(3 * n, 0.2);
+  for (size_t s = 0; s < n; ++s)
+    for (int j = 0; j < 3; ++j) q.push_back(model.home()(j) + 0.01 * static_cast<double>(s) * (j == 1));
+  const Vec3 singular = testing::singular_pose(model);
+  for (int j = 0; j < 3; ++j) q[3 * 6 + j] = singular(j);
+  // Kept without check: the singular sample's outputs are its own, the others' too.
+  Columns kept(model, n, &kPackOutputs), alone_values(model, 1, &kPackOutputs);
+  ASSERT_EQ(run_batch(model, kept.columns, BatchOptions{false, nullptr}, q.data(), qd.data(), qdd.data(), n, 1)
+                .failure.status,
+            Status::ok);
+  Batch alone(model, alone_values.columns, BatchOptions{false, nullptr});
+  EXPECT_EQ(alone.evaluate(singular, Vec3::Constant(0.1), Vec3::Constant(0.2)), Status::singular_jacobian);
+  for (const BatchColumn& c : kept.columns) {
+    std::vector<double> expected(c.size);
+    alone.write(*c.output, expected.data());
+    for (size_t v = 0; v < c.size; ++v) {
+      const double value = kept.of(c.output->name)[6 * c.size + v];
+      EXPECT_TRUE(value == expected[v] || (std::isnan(value) && std::isnan(expected[v]))) << c.output->name;
+    }
+  }
+  // Checked: the batch fails at that sample, with its status and leg.
+  Columns checked(model, n, &kPackOutputs);
+  const BatchResult result =
+      run_batch(model, checked.columns, BatchOptions{}, q.data(), qd.data(), qdd.data(), n, 1);
+  EXPECT_EQ(result.failure.index, 6u);
+  EXPECT_EQ(result.failure.status, Status::singular_jacobian);
+  EXPECT_EQ(result.failure.leg, -1);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -96,13 +97,21 @@ struct BatchOptions {
   const Limits* limits = nullptr;  // checked at every sample when set
 };
 
+// The stages over packs of samples (batch.cpp).
+struct SamplePacks;
+
 class Batch {
  public:
   Batch(const Model& model, std::vector<BatchColumn> columns, BatchOptions options);
+  ~Batch();
+  Batch(Batch&&) noexcept;
 
   // Samples [begin, end) of q, qd, qdd (row-major, k values each) into the
   // columns; `violated`, if given, gets a flag per sample (with limits).
-  // Stops at the first sample that fails and returns false.
+  // Stops at the first sample that fails and returns false. When every
+  // column is an actuator's or a singularity measure's, without limits or
+  // reactions, samples go through the stages in packs (src/pack.hpp); a
+  // pack where one of them fails or is singular goes again one by one.
   bool run(const double* q, const double* qd, const double* qdd, std::size_t begin, std::size_t end,
            bool* violated = nullptr);
 
@@ -134,6 +143,10 @@ class Batch {
   SampleFailure failure_;
   bool kept_ = false;
   bool singular_ = false;
+  std::unique_ptr<SamplePacks> packs_;  // null: one sample at a time
+
+  // The limits and the columns' values of sample s, evaluated in data_.
+  void finish_sample(std::size_t s, bool* violated);
 };
 
 // What a batch of samples found: the first failure (status ok: none), the

@@ -33,7 +33,9 @@ void parallel_for(std::size_t n, unsigned threads, const Work& work) {
     work(0u, std::size_t{0}, n);
     return;
   }
-  const std::size_t chunk = std::clamp<std::size_t>(n / (8 * threads), 256, 4096);
+  // A multiple of 8, so that the chunks keep the samples' packs (batch.cpp)
+  // whatever the thread count.
+  const std::size_t chunk = std::clamp<std::size_t>(n / (8 * threads), 256, 4096) / 8 * 8;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   const auto run = [&](unsigned thread) {

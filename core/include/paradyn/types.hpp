@@ -44,6 +44,13 @@ using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 
 enum class JointType { revolute, prismatic };
 
+// a where m holds, else b: for one sample's scalar (a double, a
+// derivative's); a pack of samples chooses lane by lane (src/pack.hpp).
+template <typename S>
+S select(bool m, const S& a, const S& b) {
+  return m ? a : b;
+}
+
 // A k-sized vector or matrix (of Data, sized once, or an input) seen as the
 // fixed-size Rows x Cols matrix it holds, for the algorithms written for a
 // compile-time K: their arithmetic is then unrolled.
