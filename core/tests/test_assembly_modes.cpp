@@ -118,9 +118,7 @@ void expect_chain_enclosed(const Model& model, Random& random, double width) {
     chain.origin[j] = a;
     rotation[j] = frame.rotation;
     const Body& body = model.joint(j).body;
-    chain.com[j] = frame.rotation * body.com.cast<Interval>();
-    chain.inertia[j] = frame.rotation * body.inertia.cast<Interval>() * frame.rotation.transpose();
-    if (!model.chain_masses().rotational[j]) chain.inertia[j].setZero();
+    place_rigid_body(chain, j, model.chain_masses().rotational[j], frame.rotation, body.com, body.inertia);
   };
   const detail::ChainFrame<Interval> platform = detail::chain_pose<Interval, K>(model, box, at);
   const Vec3Of<Interval> platform_position = platform(model.platform_origin());

@@ -97,9 +97,9 @@ using PassiveChainMasses = ChainMasses<kMaxCoordinates>;
 template <typename S, int N>
 void place_rigid_body(ChainOf<S, N>& c, int k, bool rotational, const Mat3Of<S>& rotation, const Vec3& com,
                       const Mat3& inertia) {
-  c.com[k].noalias() = rotation * com;
+  c.com[k].noalias() = rotation * com.cast<S>();  // com itself for doubles
   if (rotational) {
-    c.inertia[k].noalias() = rotation * inertia * rotation.transpose();
+    c.inertia[k].noalias() = rotation * inertia.cast<S>() * rotation.transpose();
   } else {
     c.inertia[k].setZero();
   }
