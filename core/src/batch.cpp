@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <iterator>
 #include <stdexcept>
 
 #include "accelerations.hpp"
+#include "checked_input.hpp"
 #include "inverse_dynamics.hpp"
 #include "pack.hpp"
 #include "paradyn/energy.hpp"
@@ -62,18 +61,18 @@ const std::vector<Output>& outputs() {
       {"stroke", {L}, "m (RUS: rad)",
        "actuator stroke: UPS |A4 - A1| - closed length (eq. 9-10); PUS the slider's travel; RUS the crank angle",
        Stage::positions,
-       [](S s, double* o) { put(o, s.data.stroke); }},
+       DataField::stroke},
       {"stroke_rate", {L}, "m/s (RUS: rad/s)", "stroke rate (v32)", Stage::velocities,
-       [](S s, double* o) { put(o, s.data.stroke_rate); }},
+       DataField::stroke_rate},
       {"stroke_accel", {L}, "m/s^2 (RUS: rad/s^2)", "stroke acceleration (gamma32)",
        Stage::accelerations,
-       [](S s, double* o) { put(o, s.data.stroke_accel); }},
+       DataField::stroke_accel},
       {"phi10", {L}, "rad", "the Hooke joint's first angle, about its first axis (zero at home)",
        Stage::positions,
-       [](S s, double* o) { put(o, s.data.phi10); }},
+       DataField::phi10},
       {"phi21", {L}, "rad", "the Hooke joint's second angle (zero at home)",
        Stage::positions,
-       [](S s, double* o) { put(o, s.data.phi21); }},
+       DataField::phi21},
       {"phi10_rate", {L}, "rad/s", "omega10",
        Stage::velocities,
        [](S s, double* o) { per_leg_scalar(s, o, [&](int i) { return s.data.leg[i].rate(cross(s.model, i)); }); }},
@@ -90,15 +89,15 @@ const std::vector<Output>& outputs() {
        "actuator force by virtual powers (eq. 19-21): UPS along +n on the piston, PUS along +axis on the slider, RUS "
        "the torque about +axis on the crank",
        Stage::dynamics,
-       [](S s, double* o) { put(o, s.data.force); }},
+       DataField::force},
       {"friction", {L}, "N (RUS: N m)", "the actuator friction's share of force: viscous * stroke_rate + coulomb * sign(stroke_rate)",
        Stage::dynamics,
-       [](S s, double* o) { put(o, s.data.friction); }, OutputNeeds::nothing, OutputFor::friction},
+       DataField::friction, OutputNeeds::nothing, OutputFor::friction},
       {"power", {L}, "W", "actuator power f * stroke_rate (p32 = f32 v32)", Stage::dynamics,
-       [](S s, double* o) { put(o, s.data.power); }},
+       DataField::power},
       {"jacobian", {L, K}, "m/m, m/rad", "stroke rates = jacobian @ qd",
        Stage::velocities,
-       [](S s, double* o) { put(o, s.data.jacobian); }},
+       DataField::jacobian},
       {"regressor", {L, P}, "N per parameter",
        "Y, force = Y @ pi: [actuator, parameter] for Robot.inertial_parameters (regressor.hpp)",
        Stage::accelerations,
@@ -110,7 +109,7 @@ const std::vector<Output>& outputs() {
        OutputNeeds::regressor},
       {"generalized_force", {K}, "N, N m", "the bodies' inertia and weight in the coordinates: M(q) qdd + h(q, qd)",
        Stage::dynamics,
-       [](S s, double* o) { put(o, s.data.generalized_force); }},
+       DataField::generalized_force},
       {"platform_position", {X}, "m", "G, the platform's origin", Stage::positions,
        [](S s, double* o) { put(o, s.data.platform_position); }},
       {"chain_joint", {K, X}, "m", "each chain joint's moved body's reference point (the paper's D1, G, G)",
@@ -214,10 +213,10 @@ const std::vector<Output>& outputs() {
       // Diagnostics: closeness to singularities and the angles joint limits bound.
       {"jacobian_cond", {}, "-", "the singularity measure of the Jacobian (docs/method.md)",
        Stage::positions,
-       [](S s, double* o) { *o = s.data.jacobian_condition; }},
+       DataField::jacobian_condition},
       {"leg_cond", {L}, "-", "the singularity measure of each leg's eq. (14) matrix (Hooke-joint system)",
        Stage::positions,
-       [](S s, double* o) { put(o, s.data.leg_condition); }},
+       DataField::leg_condition},
       {"hooke_angle", {L}, "rad", "tilt of the leg axis n from its home axis n0",
        Stage::positions,
        [](S s, double* o) { put(o, s.diagnostics.hooke_angle); }, OutputNeeds::diagnostics},
@@ -406,22 +405,47 @@ void undefined_reactions(int legs, Reactions& reactions) {
   reactions.actuator_force.setConstant(legs, nan);
 }
 
+// A field of Data as rows x cols values, (r, c) at r * row_step + c * col_step.
+template <typename S>
+struct FieldValues {
+  const S* values;
+  Eigen::Index rows, cols, row_step, col_step;
+  const S& operator()(Eigen::Index r, Eigen::Index c) const { return values[r * row_step + c * col_step]; }
+};
+
+template <typename S>
+FieldValues<S> field_values(const DataOf<S>& data, DataField field) {
+  const auto vector = [](const VecXOf<S>& v) { return FieldValues<S>{v.data(), v.size(), 1, 1, 0}; };
+  switch (field) {
+    case DataField::stroke: return vector(data.stroke);
+    case DataField::phi10: return vector(data.phi10);
+    case DataField::phi21: return vector(data.phi21);
+    case DataField::stroke_rate: return vector(data.stroke_rate);
+    case DataField::jacobian:  // column-major
+      return {data.jacobian.data(), data.jacobian.rows(), data.jacobian.cols(), 1, data.jacobian.outerStride()};
+    case DataField::jacobian_condition: return {&data.jacobian_condition, 1, 1, 0, 0};
+    case DataField::leg_condition: return vector(data.leg_condition);
+    case DataField::stroke_accel: return vector(data.stroke_accel);
+    case DataField::generalized_force: return vector(data.generalized_force);
+    case DataField::force: return vector(data.force);
+    case DataField::friction: return vector(data.friction);
+    case DataField::power: return vector(data.power);
+  }
+  __builtin_unreachable();  // the switch names every field
+}
+
 }  // namespace
 
 // The samples of a batch through the stages W at a time, one per lane of a
-// pack (pack.hpp). Their outputs are those read from the fields of Data that
-// copy_lane() fills; the members, those of k coordinates compiled for it
-// (the paper's robot and the others of three, the platforms of six).
+// pack (pack.hpp), for the outputs that copy a field of Data; the members,
+// those of k coordinates compiled for it (the paper's robot and the others
+// of three, the platforms of six).
 struct SamplePacks {
   static constexpr int kWidth = kPackWidth;
   using P = Pack<kWidth>;
-  static constexpr const char* kOutputs[] = {"lambda_D",    "stroke",   "stroke_rate", "stroke_accel", "phi10",
-                                             "phi21",       "force",    "friction",    "power",        "jacobian",
-                                             "generalized_force", "jacobian_cond", "leg_cond"};
   static bool serves(const Model& model, const Output& output) {
     const int k = model.coordinates();
-    return (k == 3 || k == 6) && std::any_of(std::begin(kOutputs), std::end(kOutputs),
-                                             [&](const char* name) { return std::strcmp(name, output.name) == 0; });
+    return (k == 3 || k == 6) && output.write.field;
   }
 
   explicit SamplePacks(const Model& model) : data(model) {}
@@ -434,23 +458,19 @@ struct SamplePacks {
     return model.coordinates() == 3 ? run_k<3>(model, q, qd, qdd, s) : run_k<6>(model, q, qd, qdd, s);
   }
 
-  // Lane l's results into `out`, as evaluate() leaves a regular sample's.
-  void copy_lane(int l, Data& out) const {
-    const VecXOf<P>* from[] = {&data.q,        &data.qd,          &data.qdd,   &data.stroke,
-                               &data.phi10,    &data.phi21,       &data.stroke_rate, &data.stroke_accel,
-                               &data.generalized_force, &data.force, &data.friction, &data.power,
-                               &data.leg_condition};
-    VecX* to[] = {&out.q,          &out.qd,    &out.qdd,      &out.stroke, &out.phi10, &out.phi21, &out.stroke_rate,
-                  &out.stroke_accel, &out.generalized_force, &out.force, &out.friction, &out.power,
-                  &out.leg_condition};
-    for (std::size_t f = 0; f < std::size(from); ++f) {
-      for (Eigen::Index i = 0; i < from[f]->size(); ++i) (*to[f])(i) = (*from[f])(i)[l];
+  // The W samples' values of a field, lane l's at out + l * size; whether
+  // they are all finite.
+  bool write(DataField field, double* out, std::size_t size) const {
+    const FieldValues<P> values = field_values(data, field);
+    Mask<kWidth> finite = P(0.0) == P(0.0);
+    for (Eigen::Index r = 0; r < values.rows; ++r) {
+      for (Eigen::Index c = 0; c < values.cols; ++c, ++out) {
+        const P& value = values(r, c);
+        finite = finite && isfinite(value);
+        for (int l = 0; l < kWidth; ++l) out[l * size] = value[l];
+      }
     }
-    for (Eigen::Index r = 0; r < data.jacobian.rows(); ++r)
-      for (Eigen::Index c = 0; c < data.jacobian.cols(); ++c) out.jacobian(r, c) = data.jacobian(r, c)[l];
-    out.jacobian_condition = data.jacobian_condition[l];
-    out.failed_leg = -1;
-    out.stage = Stage::dynamics;
+    return !bool(!finite);
   }
 
  private:
@@ -458,28 +478,22 @@ struct SamplePacks {
   bool run_k(const Model& model, const double* q, const double* qd, const double* qdd, std::size_t s) {
     using Vector = Eigen::Matrix<P, K, 1>;
     Vector pq, pqd, pqdd;
-    bool finite = true;
     for (int l = 0; l < kWidth; ++l) {
       const std::size_t offset = (s + static_cast<std::size_t>(l)) * K;
       for (int j = 0; j < K; ++j) {
         pq(j).set(l, q[offset + j]);
         pqd(j).set(l, qd[offset + j]);
         pqdd(j).set(l, qdd[offset + j]);
-        finite &= std::isfinite(q[offset + j]) && std::isfinite(qd[offset + j]) && std::isfinite(qdd[offset + j]);
       }
     }
-    if (!finite || stages::positions<P, K>(model, data, pq) != Status::ok ||
+    if (!detail::all_finite(pq) || !detail::all_finite(pqd) || !detail::all_finite(pqdd) ||
+        stages::positions<P, K>(model, data, pq) != Status::ok ||
         stages::velocities<P, K>(model, data, pqd) != Status::ok ||
         stages::accelerations<P, K>(model, data, pqdd) != Status::ok) {
       return false;
     }
     stages::inverse_dynamics<P, K>(model, data);
-    for (int i = 0; i < K; ++i) {  // evaluate()'s non_finite_result
-      for (int l = 0; l < kWidth; ++l) {
-        finite &= std::isfinite(data.power(i)[l]) && std::isfinite(data.stroke_accel(i)[l]);
-      }
-    }
-    return finite;
+    return detail::finite_results(data);
   }
 };
 
@@ -522,9 +536,13 @@ Status Batch::evaluate(VectorRef q, VectorRef qd, VectorRef qdd, std::size_t ind
 void Batch::write(const Output& output, double* out) const {
   if (data_.stage < output.stage) {
     std::fill(out, out + output.size(model_), std::numeric_limits<double>::quiet_NaN());
-    return;
+  } else if (output.write.field) {
+    const FieldValues<double> values = field_values(data_, *output.write.field);
+    for (Eigen::Index r = 0; r < values.rows; ++r)
+      for (Eigen::Index c = 0; c < values.cols; ++c) *out++ = values(r, c);
+  } else {
+    output.write.function({model_, data_, diagnostics_values_, reactions_values_}, out);
   }
-  output.write({model_, data_, diagnostics_values_, reactions_values_}, out);
 }
 
 bool Batch::run(const double* q, const double* qd, const double* qdd, std::size_t begin, std::size_t end,
@@ -535,12 +553,14 @@ bool Batch::run(const double* q, const double* qd, const double* qdd, std::size_
   for (std::size_t s = begin; s < end;) {
     const bool whole_pack = packs_ && end - s >= width;
     if (whole_pack && packs_->run(model_, q, qd, qdd, s)) {
-      singular_ = false;
-      kept_ = true;
-      for (int l = 0; l < static_cast<int>(width); ++l, ++s) {
-        packs_->copy_lane(l, data_);
-        finish_sample(s, violated);
+      for (BatchColumn& c : columns_) {
+        double* values = c.data + s * c.size;
+        if (packs_->write(*c.output->write.field, values, c.size)) continue;
+        for (std::size_t l = 0; l < width; ++l) {
+          if (c.first_not_finite > s + l && !all_finite(values + l * c.size, c.size)) c.first_not_finite = s + l;
+        }
       }
+      s += width;
       continue;
     }
     for (const std::size_t stop = whole_pack ? s + width : s + 1; s < stop; ++s) {

@@ -1,5 +1,7 @@
 #include "paradyn/algorithms.hpp"
 
+#include "checked_input.hpp"
+
 namespace paradyn {
 
 Status evaluate(const Model& model, Data& data, VectorRef q, VectorRef qd, VectorRef qdd) {
@@ -17,11 +19,7 @@ Status evaluate(const Model& model, Data& data, VectorRef q, VectorRef qd, Vecto
   inverse_dynamics(model, data);
   data.stage = Stage::dynamics;
   data.failed_leg = failed_leg;
-  // Finite inputs can still overflow (a huge rate squared): never pass an
-  // infinity or a NaN on as a result of a regular pose.
-  if (status == Status::ok && !(data.power.allFinite() && data.stroke_accel.allFinite())) {
-    return Status::non_finite_result;
-  }
+  if (status == Status::ok && !detail::finite_results(data)) return Status::non_finite_result;
   return status;
 }
 

@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+#include "paradyn/types.hpp"
+
 namespace paradyn::detail {
 
 // (atan(t) - t) / t^3 for t^2 in [0, tan^2(pi/8)], a polynomial in t^2 of
@@ -25,34 +27,49 @@ inline constexpr double kQuarterPiHigh[] = {0.0, 0.7853981633974483, 1.570796326
 inline constexpr double kQuarterPiLow[] = {0.0, 3.061616997868383e-17, 6.123233995736766e-17,
                                            9.184850993605148e-17, 1.2246467991473532e-16};
 
+// Entry m of each is m times entry 1, exactly: a pack of indices multiplies (pack.hpp).
+static_assert(2 * kQuarterPiHigh[1] == kQuarterPiHigh[2] && 3 * kQuarterPiHigh[1] == kQuarterPiHigh[3] &&
+              4 * kQuarterPiHigh[1] == kQuarterPiHigh[4]);
+static_assert(2 * kQuarterPiLow[1] == kQuarterPiLow[2] && 3 * kQuarterPiLow[1] == kQuarterPiLow[3] &&
+              4 * kQuarterPiLow[1] == kQuarterPiLow[4]);
+
 inline constexpr double kTanPiOver8 = 0.41421356237309503;
 
-inline double fast_atan2(double y, double x) {
+// `look_up(table, m)` is table[m] for an index m held as a T (0 to 4).
+inline double look_up(const double (&table)[5], double m) { return table[static_cast<int>(m)]; }
+
+// The algorithm, for doubles and for packs of them (pack.hpp), branch free:
+// a condition chooses by select().
+template <typename T>
+inline T polynomial_atan2(T y, T x) {
+  using std::abs;
+  using std::signbit;
   // atan(small / large) in [0, pi/4], folded to |t| <= tan(pi/8):
   // atan(s) = pi/4 + atan((s - 1) / (s + 1)) above it.
-  const double ax = std::abs(x), ay = std::abs(y);
-  const bool swap = ay > ax;
-  const double small = swap ? ax : ay, large = swap ? ay : ax;
-  const bool fold = small > kTanPiOver8 * large;
-  const double numerator = fold ? small - large : small;
-  const double denominator = fold ? small + large : (large > 0.0 ? large : 1.0);  // atan2(0, 0) = 0
-  const double t = numerator / denominator;
-  const double z = t * t;
-  double p = kAtanCoefficients[0];
+  const T ax = abs(x), ay = abs(y);
+  const auto swap = ay > ax;
+  const T small = select(swap, ax, ay), large = select(swap, ay, ax);
+  const auto fold = small > kTanPiOver8 * large;
+  const T numerator = select(fold, T(small - large), small);
+  const T denominator = select(fold, T(small + large), select(large > 0.0, large, T(1.0)));  // atan2(0, 0) = 0
+  const T t = numerator / denominator;
+  const T z = t * t;
+  T p = kAtanCoefficients[0];
   for (int k = 1; k < 11; ++k) p = p * z + kAtanCoefficients[k];
-  const double r = t + t * z * p;
+  const T r = t + t * z * p;
 
   // The angle is m pi/4 + sign r: swapping gives pi/2 - angle, a negative x
-  // pi - angle, a negative y -angle (the select-only form keeps it free of
-  // branches).
-  const bool negative_x = std::signbit(x);
-  int m = fold ? 1 : 0;
-  if (swap) m = 2 - m;
-  if (negative_x) m = 4 - m;
-  const double sign = swap != negative_x ? -1.0 : 1.0;
-  const double angle = kQuarterPiHigh[m] + (kQuarterPiLow[m] + sign * r);
-  return std::signbit(y) ? -angle : angle;
+  // pi - angle, a negative y -angle.
+  const auto negative_x = signbit(x);
+  T m = select(fold, T(1.0), T(0.0));
+  m = select(swap, T(2.0 - m), m);
+  m = select(negative_x, T(4.0 - m), m);
+  const T sign = select(swap != negative_x, T(-1.0), T(1.0));
+  const T angle = look_up(kQuarterPiHigh, m) + (look_up(kQuarterPiLow, m) + sign * r);
+  return select(signbit(y), T(-angle), angle);
 }
+
+inline double fast_atan2(double y, double x) { return polynomial_atan2(y, x); }
 
 // Another scalar's own atan2 (a derivative's: its value then differs from
 // the doubles' in the last places).

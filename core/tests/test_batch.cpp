@@ -156,10 +156,14 @@ TEST(Batch, ThreadsGiveTheOneThreadResultsAndTheEarliestFailure) {
   EXPECT_EQ(failed.failure.status, Status::non_finite_input);
 }
 
-// The outputs a batch computes over packs of samples (batch.cpp).
-const std::vector<std::string> kPackOutputs = {"stroke", "stroke_rate", "stroke_accel", "phi10",
-                                               "phi21",  "force",       "power",        "jacobian",
-                                               "generalized_force", "jacobian_cond", "leg_cond"};
+// The outputs a batch computes over packs of samples: the copies of a field of Data.
+std::vector<std::string> pack_outputs(const Model& model) {
+  std::vector<std::string> names;
+  for (const Output& o : outputs()) {
+    if (o.write.field && o.available(model)) names.push_back(o.name);
+  }
+  return names;
+}
 
 TEST(Batch, PacksOfSamplesGiveEachSampleItsOwnValuesAndStatus) {
   testing::Random random(81);
@@ -178,7 +182,7 @@ TEST(Batch, PacksOfSamplesGiveEachSampleItsOwnValuesAndStatus) {
     }
     for (bool with_pinned_output : {false, true}) {
       // With an output that packs do not give, every sample goes alone.
-      std::vector<std::string> names = kPackOutputs;
+      std::vector<std::string> names = pack_outputs(model);
       if (with_pinned_output) names.push_back("ball_joint");
       Columns batch(model, n, &names);
       const BatchResult result =
@@ -211,7 +215,8 @@ TEST(Batch, PackWithASingularOrFailingSampleGoesOneByOne) {
   const Vec3 singular = testing::singular_pose(model);
   for (int j = 0; j < 3; ++j) q[3 * 6 + j] = singular(j);
   // Kept without check: the singular sample's outputs are its own, the others' too.
-  Columns kept(model, n, &kPackOutputs), alone_values(model, 1, &kPackOutputs);
+  const std::vector<std::string> names = pack_outputs(model);
+  Columns kept(model, n, &names), alone_values(model, 1, &names);
   ASSERT_EQ(run_batch(model, kept.columns, BatchOptions{false, nullptr}, q.data(), qd.data(), qdd.data(), n, 1)
                 .failure.status,
             Status::ok);
@@ -226,7 +231,7 @@ TEST(Batch, PackWithASingularOrFailingSampleGoesOneByOne) {
     }
   }
   // Checked: the batch fails at that sample, with its status and leg.
-  Columns checked(model, n, &kPackOutputs);
+  Columns checked(model, n, &names);
   const BatchResult result =
       run_batch(model, checked.columns, BatchOptions{}, q.data(), qd.data(), qdd.data(), n, 1);
   EXPECT_EQ(result.failure.index, 6u);

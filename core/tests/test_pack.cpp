@@ -3,6 +3,7 @@
 // evaluated alone, to round-off, and a pack leaves a stage wherever one of
 // its samples would.
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -89,7 +90,7 @@ TEST(Pack, EachLaneIsItsSampleEvaluatedAlone) {
       }
       const Model model(mechanism);
       const std::string name = kind_name(kind) + " #" + std::to_string(trial);
-      // The widths of SSE2, AVX2 and AVX-512 registers, whichever this build runs.
+      // The builds' widths (2 and 4) and a wider one, whichever this build runs.
       with_coordinates(model.coordinates(), [&](auto k) {
         constexpr int K = decltype(k)::value;
         check<K, 2>(model, random, name);
@@ -98,6 +99,57 @@ TEST(Pack, EachLaneIsItsSampleEvaluatedAlone) {
       });
     }
   }
+}
+
+// |a - b| within `units` of b's last place (both NaN counts as equal).
+bool within_units(double a, double b, double units) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  return std::abs(a - b) <= units * (std::nextafter(std::abs(b), INFINITY) - std::abs(b));
+}
+
+template <int W>
+void check_functions() {
+  Random random(5);
+  std::vector<double> x = {0.0, -0.0, 1e-300, -1e-300, 1e5, -1e5, INFINITY, -INFINITY, NAN, 1e6, 3e7};
+  for (int m = -8; m <= 8; ++m) {  // about the multiples of pi/4, where the reduction changes quadrant
+    for (const double d : {-1e-9, -1e-15, 0.0, 1e-15, 1e-9}) x.push_back(m * std::atan(1.0) + d);
+  }
+  for (int i = 0; i < 4000; ++i) x.push_back(random.uniform(-60.0, 60.0));
+  for (int i = 0; i < 400; ++i) x.push_back(random.uniform(-1e5, 1e5));
+  while (x.size() % W) x.push_back(0.5);
+  for (std::size_t s = 0; s < x.size(); s += W) {
+    Pack<W> a;
+    for (int l = 0; l < W; ++l) a.set(l, x[s + l]);
+    const Pack<W> c = cos(a), sine = sin(a);
+    for (int l = 0; l < W; ++l) {
+      const double v = x[s + l];
+      EXPECT_PRED3(within_units, c[l], std::cos(v), 2.0) << "cos " << v << " W " << W;
+      EXPECT_PRED3(within_units, sine[l], std::sin(v), 2.0) << "sin " << v << " W " << W;
+    }
+  }
+  // atan2 is the doubles' polynomial lane by lane, signed zeros and axes included.
+  std::vector<double> y = {0.0, -0.0, 0.0, -0.0, 1.0, -1.0, 1.0, -1.0, 0.0, 2.0, -3.0, 1e-300};
+  std::vector<double> z = {0.0, 0.0, -0.0, -0.0, 0.0, -0.0, -1.0, -1.0, -2.0, 2.0, 3.0, -1e-300};
+  for (int i = 0; i < 4000; ++i) {
+    y.push_back(random.uniform(-2.0, 2.0));
+    z.push_back(random.uniform(-2.0, 2.0));
+  }
+  for (std::size_t s = 0; s < y.size(); s += W) {
+    Pack<W> py, px;
+    for (int l = 0; l < W; ++l) py.set(l, y[s + l]), px.set(l, z[s + l]);
+    const Pack<W> angle = atan2(py, px);
+    for (int l = 0; l < W; ++l) {
+      const double one = detail::fast_atan2(y[s + l], z[s + l]);
+      EXPECT_PRED3(within_units, angle[l], one, 1.0) << y[s + l] << ", " << z[s + l];
+      EXPECT_EQ(std::signbit(angle[l]), std::signbit(one)) << y[s + l] << ", " << z[s + l];
+    }
+  }
+}
+
+TEST(Pack, FunctionsAreTheDoublesToRoundOff) {
+  check_functions<2>();
+  check_functions<4>();
+  check_functions<8>();
 }
 
 TEST(Pack, LeavesAStageWhereOneOfItsSamplesWould) {

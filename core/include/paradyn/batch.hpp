@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,16 +47,35 @@ struct SampleView {
   const Reactions& reactions;
 };
 
+// The field of Data that an output is a copy of. A batch writes these
+// outputs from a pack of samples too (src/pack.hpp): they are what the
+// stages up to the inverse dynamics compute.
+enum class DataField : std::uint8_t {
+  stroke, phi10, phi21, stroke_rate, jacobian, jacobian_condition, leg_condition, stroke_accel,
+  generalized_force, force, friction, power
+};
+
+// How an output writes one sample's values in C order: a copy of a field of
+// Data, or a function of the sample.
+struct OutputWriter {
+  OutputWriter(DataField copied) : field(copied) {}
+  template <typename Function>  // a lambda, to void (*)(const SampleView&, double*)
+  OutputWriter(Function function) : function(function) {}
+
+  std::optional<DataField> field;
+  void (*function)(const SampleView&, double*) = nullptr;
+};
+
 // One named output: its axes, unit and meaning, the stage that computes
-// it, what else it needs, the robots it exists for (the paper's, those with
-// friction), and how to write one sample's values in C order.
+// it, how it is written, what else it needs, the robots it exists for (the
+// paper's, those with friction).
 struct Output {
   const char* name;
   std::vector<OutputAxis> axes;
   const char* unit;
   const char* meaning;
   Stage stage;
-  void (*write)(const SampleView&, double*);
+  OutputWriter write;
   OutputNeeds needs = OutputNeeds::nothing;
   OutputFor robots = OutputFor::every_robot;
 
