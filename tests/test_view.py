@@ -151,6 +151,7 @@ def test_chromium_draws_the_robot_and_the_slider_moves_it():
     assert np.abs(_picture(second.screenshot) - scene).sum(axis=2).astype(bool).mean() > 0.005  # it moved
 
 
+@pytest.mark.alone  # ./run-tests runs it on its own: it times a stop after Ctrl-C
 def test_paradyn_view_serves_until_interrupted():
     port = free_port()
     # Ctrl-C's default action in the child, whatever this process inherited: a
