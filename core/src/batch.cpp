@@ -462,7 +462,7 @@ struct SamplePacks {
   // they are all finite.
   bool write(DataField field, double* out, std::size_t size) const {
     const FieldValues<P> values = field_values(data, field);
-    Mask<kWidth> finite = P(0.0) == P(0.0);
+    Mask<kWidth> finite = P(0.0) == P(0.0);  // in every lane
     for (Eigen::Index r = 0; r < values.rows; ++r) {
       for (Eigen::Index c = 0; c < values.cols; ++c, ++out) {
         const P& value = values(r, c);

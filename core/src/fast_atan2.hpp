@@ -1,9 +1,9 @@
-// atan2 for the per-sample path: about four times faster than the C
-// library's, which spends most of the positions stage otherwise, and within
-// two units in the last place of it (core/tests/test_fast_atan2.cpp). For
-// finite arguments whose larger magnitude lies in [2^-1000, 2^1000] (the
-// callers' are of unit scale): beyond, |x| + |y| can overflow or the fold
-// test round.
+// atan2 for the per-sample path and for packs of samples: about four
+// times faster than the C library's, which spends most of the positions
+// stage otherwise, and within two units in the last place of it
+// (core/tests/test_fast_atan2.cpp). For finite arguments whose larger
+// magnitude lies in [2^-1000, 2^1000] (the callers' are of unit scale):
+// beyond, |x| + |y| can overflow or the fold test round.
 #pragma once
 
 #include <cmath>
