@@ -138,9 +138,10 @@ class Batch {
   // One sample into Data; returns its status (singular statuses too) and
   // records a failure as run() does. Then write() gives its outputs.
   Status evaluate(VectorRef q, VectorRef qd, VectorRef qdd, std::size_t index = 0);
-  // Whether the last sample was kept (ok, or singular without check).
+  // Whether the last sample evaluated alone was kept (ok, or singular
+  // without check): of evaluate(), or of run() one by one; a pack leaves it.
   bool kept() const { return kept_; }
-  // An output's values of the last sample: NaN where its stage was not reached.
+  // An output's values of that sample: NaN where its stage was not reached.
   void write(const Output& output, double* out) const;
 
   const SampleFailure& failure() const { return failure_; }
