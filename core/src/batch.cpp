@@ -386,10 +386,9 @@ std::vector<const Output*> select_outputs(const Model& model, Method method, con
 
 namespace {
 
+// A sample's values of a column: the stages' rule (checked_input.hpp).
 bool all_finite(const double* values, std::size_t count) {
-  bool finite = true;
-  for (std::size_t i = 0; i < count; ++i) finite &= std::abs(values[i]) <= std::numeric_limits<double>::max();
-  return finite;
+  return detail::all_finite(Eigen::Map<const Eigen::ArrayXd>(values, static_cast<Eigen::Index>(count)));
 }
 
 // No reaction is defined at a singular pose.

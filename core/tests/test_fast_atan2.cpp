@@ -1,28 +1,17 @@
 #include <cmath>
 #include <cstdint>
-#include <cstring>
-#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "../src/fast_atan2.hpp"
+#include "testing.hpp"
 
 namespace paradyn {
 namespace {
 
 using detail::fast_atan2;
-
-// Distance in units in the last place; a sign mismatch counts as far apart
-// unless both are zeros.
-std::int64_t ulps(double a, double b) {
-  if (a == b) return 0;
-  if (std::signbit(a) != std::signbit(b)) return std::numeric_limits<std::int64_t>::max();
-  std::int64_t ia, ib;
-  std::memcpy(&ia, &a, sizeof a);
-  std::memcpy(&ib, &b, sizeof b);
-  return ia > ib ? ia - ib : ib - ia;
-}
+using testing::ulps;
 
 TEST(FastAtan2, WithinTwoUlpsOfTheLibraryInEveryQuadrantAndScale) {
   std::mt19937_64 engine(7);

@@ -101,12 +101,6 @@ TEST(Pack, EachLaneIsItsSampleEvaluatedAlone) {
   }
 }
 
-// |a - b| within `units` of b's last place (both NaN counts as equal).
-bool within_units(double a, double b, double units) {
-  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
-  return std::abs(a - b) <= units * (std::nextafter(std::abs(b), INFINITY) - std::abs(b));
-}
-
 template <int W>
 void check_functions() {
   Random random(5);
@@ -123,8 +117,8 @@ void check_functions() {
     const Pack<W> c = cos(a), sine = sin(a);
     for (int l = 0; l < W; ++l) {
       const double v = x[s + l];
-      EXPECT_PRED3(within_units, c[l], std::cos(v), 2.0) << "cos " << v << " W " << W;
-      EXPECT_PRED3(within_units, sine[l], std::sin(v), 2.0) << "sin " << v << " W " << W;
+      EXPECT_LE(testing::ulps(c[l], std::cos(v)), 2) << "cos " << v << " W " << W;
+      EXPECT_LE(testing::ulps(sine[l], std::sin(v)), 2) << "sin " << v << " W " << W;
     }
   }
   // atan2 is the doubles' polynomial lane by lane, signed zeros and axes included.
@@ -140,7 +134,7 @@ void check_functions() {
     const Pack<W> angle = atan2(py, px);
     for (int l = 0; l < W; ++l) {
       const double one = detail::fast_atan2(y[s + l], z[s + l]);
-      EXPECT_PRED3(within_units, angle[l], one, 1.0) << y[s + l] << ", " << z[s + l];
+      EXPECT_LE(testing::ulps(angle[l], one), 1) << y[s + l] << ", " << z[s + l];
       EXPECT_EQ(std::signbit(angle[l]), std::signbit(one)) << y[s + l] << ", " << z[s + l];
     }
   }

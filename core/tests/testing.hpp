@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -386,6 +389,17 @@ inline Data evaluated(const Model& model, const Motion& m, double t) {
   const Status status = evaluate(model, data, m.q(t), m.qd(t), m.qdd0);
   if (status != Status::ok) throw std::runtime_error(describe(status));
   return data;
+}
+
+// Distance in units in the last place; a sign mismatch counts as far apart
+// unless both are zeros.
+inline std::int64_t ulps(double a, double b) {
+  if (a == b) return 0;
+  if (std::signbit(a) != std::signbit(b)) return std::numeric_limits<std::int64_t>::max();
+  std::int64_t ia, ib;
+  std::memcpy(&ia, &a, sizeof a);
+  std::memcpy(&ib, &b, sizeof b);
+  return ia > ib ? ia - ib : ib - ia;
 }
 
 }  // namespace paradyn::testing
