@@ -460,8 +460,8 @@ std::string bench_member(const Model& model, size_t n, int passes, const std::st
 // --count: evaluate over the samples once, untimed, for an instruction
 // count (valgrind --tool=callgrind; bench/run divides the inclusive count of
 // each stage by the samples).
-int count(const Model& model, size_t n) {
-  const Samples s = random_samples(model, n, 20261212, 0.1);
+int count(const Model& model, size_t n, double reach = 0.1) {
+  const Samples s = random_samples(model, n, 20261212, reach);
   Data data(model);
   double checksum = 0.0;
   for (size_t i = 0; i < n; ++i) {
@@ -489,8 +489,10 @@ int main(int argc, char** argv) {
   }
   if (member == "paper") return count(Model(), n);
   if (member == "stewart") return count(Model(gough_stewart()), n);
+  if (member == "rus_stewart") return count(Model(rus_stewart()), n, 0.05);
+  if (member == "delta") return count(Model(delta()), n);
   if (!member.empty()) {
-    std::fprintf(stderr, "bench_core: --count takes paper or stewart, got %s\n", member.c_str());
+    std::fprintf(stderr, "bench_core: --count takes paper, stewart, rus_stewart or delta, got %s\n", member.c_str());
     return 2;
   }
   double checksum = 0.0;

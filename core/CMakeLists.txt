@@ -59,6 +59,7 @@ function(paradyn_add_core_library target)
     src/model.cpp
     src/data.cpp
     src/positions.cpp
+    src/leg_orientations.cpp
     src/velocities.cpp
     src/accelerations.cpp
     src/inverse_dynamics.cpp

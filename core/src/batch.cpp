@@ -193,10 +193,10 @@ const std::vector<Output>& outputs() {
        [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg[i].epsilon[2]; }); }},
       {"cross_rotation", {L, X, X}, "-", "orientation of the cross, C Rot(u, phi10)",
        Stage::positions,
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.cross_rotation[i]; }); }},
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return leg_orientations(s.model, s.data, i).cross; }); }},
       {"leg_rotation", {L, X, X}, "-", "orientation of the cylinder and piston (PUS, RUS: the rod), C Rot(u, phi10) Rot(w0, phi21), C the crank's (RUS) or 1",
        Stage::positions,
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg_rotation[i]; }); }},
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return leg_orientations(s.model, s.data, i).leg; }); }},
       // Virtual velocities, eq. (16): [actuator j, ...] for a unit rate of actuator j alone.
       {"virtual_rates", {L, L, X}, "per m/s", "eq. (16): [actuator, leg, joint] the leg joints' rates",
        Stage::velocities,

@@ -43,69 +43,68 @@ Status close_leg_loop(const Model& model, DataOf<S>& data, int i) {
   const double degenerate = kDegenerateLength * model.characteristic_length();
   return legs::visit(leg, [&](const auto& kind) {
     return legs::close_loop(kind, leg, degenerate, data.ball_joint[i], data.hooke_centre[i], data.leg_axis[i],
-                            data.stroke(i), data.carrier_rotation[i]);
+                            data.stroke(i), data.stroke_direction[i], data.carrier_rotation[i]);
   });
 }
 
-// The Hooke joint's angles and the leg's bodies, from its axis n. The
-// angles are those in the axes of the body carrying the joint's first axis
-// (the base's but for a RUS crank): n is taken into them, and the cross's
-// and the leg's orientations and the cross's second axis out of them.
+// The leg's axis n in the axes of the body carrying its Hooke joint's first
+// axis (the base's but for a RUS crank), by components along the joint's
+// axes at home, u, w0 and v = u x w0:
+//   n = -cos psi u - sin psi sin phi10 w0 + sin psi cos phi10 v,
+// psi = beta + phi21, on the branch sin psi > 0 that holds the home pose.
 template <typename S>
-Status place_leg(const Model& model, DataOf<S>& data, int i) {
+struct HookeComponents {
+  S u, w, v, sin_psi;
+};
+
+template <typename S>
+HookeComponents<S> hooke_components(const Leg& leg, const Mat3Of<S>& carrier, const Vec3Of<S>& axis) {
   using std::sqrt;
-  using Vec = Vec3Of<S>;
-  using Mat = Mat3Of<S>;
-  const Leg& leg = model.leg(i);
   const bool turns = legs::visit(leg, [](const auto& kind) { return legs::carrier_turns(kind); });
-  const Mat& carrier = data.carrier_rotation[i];
-  const Vec3& u = leg.hooke_axis;
-  const Vec3& w0 = leg.hooke_second_axis;
-  const Vec n = turns ? Vec(carrier.transpose() * data.leg_axis[i]) : data.leg_axis[i];
+  const Vec3Of<S> n = turns ? Vec3Of<S>(carrier.transpose() * axis) : axis;
+  HookeComponents<S> h{n.dot(leg.hooke_axis), n.dot(leg.hooke_second_axis), n.dot(leg.hooke_normal), S(0.0)};
+  h.sin_psi = sqrt(h.w * h.w + h.v * h.v);  // |n| = 1: no overflow
+  return h;
+}
+
+// The leg's bodies, from its axis n; the Hooke joint's components of n in
+// hooke. The cross's second axis is turned out of the carrier's axes.
+template <typename S>
+Status place_leg(const Model& model, DataOf<S>& data, int i, HookeComponents<S>& hooke) {
+  using Vec = Vec3Of<S>;
+  const Leg& leg = model.leg(i);
+  const Mat3Of<S>& carrier = data.carrier_rotation[i];
   const auto place_bodies = [&](const Vec& second) {
     legs::visit(leg, [&](const auto& kind) {
       legs::place_bodies(kind, leg, data.hooke_centre[i], data.ball_joint[i], data.leg_axis[i], second, carrier,
                          data.leg[i]);
     });
   };
-
-  // n = -cos psi u - sin psi sin phi10 w0 + sin psi cos phi10 v in (u, w0, v),
-  // psi = beta + phi21, on the branch sin psi > 0 that holds the home pose.
-  const S n_u = n.dot(u);
-  const S n_w = n.dot(w0);
-  const S n_v = n.dot(leg.hooke_normal);
-  const S sin_psi = sqrt(n_w * n_w + n_v * n_v);  // |n| = 1: no overflow
-  data.hooke_sine(i) = sin_psi;
-  if (!(sin_psi > 0.0)) {
-    // The angles and the cross's second axis are undefined; the bodies'
-    // points and mass properties, axisymmetric about n, are not.
-    const S nan(std::numeric_limits<double>::quiet_NaN());
-    data.phi10(i) = data.phi21(i) = nan;
-    data.cross_rotation[i].setConstant(nan);
-    data.leg_rotation[i].setConstant(nan);
-    place_bodies(Vec::Constant(nan));
+  hooke = hooke_components(leg, carrier, data.leg_axis[i]);
+  data.hooke_sine(i) = hooke.sin_psi;
+  if (!(hooke.sin_psi > 0.0)) {
+    // The cross's second axis is undefined; the bodies' points and mass
+    // properties, axisymmetric about n, are not.
+    place_bodies(Vec::Constant(S(std::numeric_limits<double>::quiet_NaN())));
     return Status::singular_hooke_joint;
   }
-  data.phi10(i) = detail::fast_atan2(S(-n_w), n_v);
-  data.phi21(i) = detail::fast_atan2(sin_psi, S(-n_u)) - leg.home_elevation;
-
-  // The rotations from the axis's components rather than from the angles:
-  // cos phi10 = n_v / sin psi, sin phi10 = -n_w / sin psi; phi21 = psi - beta
-  // with (cos psi, sin psi) = (-n_u, sin psi).
-  const S cos_phi10 = n_v / sin_psi, sin_phi10 = -n_w / sin_psi;
-  Mat& cross = data.cross_rotation[i];
-  detail::rotation(u, cos_phi10, sin_phi10, cross);
-  Mat phi21_rotation;
-  detail::rotation(w0, S(sin_psi * leg.sin_beta - n_u * leg.cos_beta), S(sin_psi * leg.cos_beta + n_u * leg.sin_beta),
-                   phi21_rotation);
-  Vec second = cos_phi10 * w0 + sin_phi10 * leg.hooke_normal;  // Rot(u, phi10) w0; u x w0 = v
-  if (turns) {
-    cross = carrier * cross;
-    second = carrier * second;
-  }
-  data.leg_rotation[i].noalias() = cross * phi21_rotation;
-  place_bodies(second);
+  // cos phi10 = v / sin psi, sin phi10 = -w / sin psi: Rot(u, phi10) w0 = cos phi10 w0 + sin phi10 v.
+  const S cos_phi10 = hooke.v / hooke.sin_psi, sin_phi10 = -hooke.w / hooke.sin_psi;
+  const Vec second = cos_phi10 * leg.hooke_second_axis + sin_phi10 * leg.hooke_normal;
+  const bool turns = legs::visit(leg, [](const auto& kind) { return legs::carrier_turns(kind); });
+  place_bodies(turns ? Vec(carrier * second) : second);
   return Status::ok;
+}
+
+// The Hooke joint's angles: NaN where sin psi = 0 leaves them undefined.
+template <typename S>
+void hooke_angles(const Leg& leg, const HookeComponents<S>& hooke, S& phi10, S& phi21) {
+  if (!(hooke.sin_psi > 0.0)) {
+    phi10 = phi21 = S(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  phi10 = detail::fast_atan2(S(-hooke.w), hooke.v);
+  phi21 = detail::fast_atan2(hooke.sin_psi, S(-hooke.u)) - leg.home_elevation;
 }
 
 // positions() at coordinates q, finite and of the model's size K.
@@ -116,10 +115,19 @@ Status positions(const Model& model, DataOf<S>& data, const Eigen::Matrix<S, K, 
   // Each step for every leg before the next: the legs are independent, so
   // their square roots and divisions overlap. The first leg that fails, in
   // order, is reported.
+  // The arctangents come last, in a loop of their own: none of the steps
+  // needs them, and a leg's would otherwise hold up the next leg's.
   std::array<Status, K> status;
+  std::array<HookeComponents<S>, K> hooke;
   for (int i = 0; i < K; ++i) status[i] = close_leg_loop(model, data, i);
   for (int i = 0; i < K; ++i) {
-    if (status[i] == Status::ok) status[i] = place_leg(model, data, i);
+    if (status[i] == Status::ok) status[i] = place_leg(model, data, i, hooke[i]);
+  }
+  for (int i = 0; i < K; ++i) {
+    const Leg& leg = model.leg(i);
+    if (status[i] != Status::ok && !is_singular(status[i])) continue;  // the loop did not close
+    hooke_angles(leg, hooke[i], data.phi10(i), data.phi21(i));
+    legs::visit(leg, [&](const auto& kind) { legs::finish_stroke(kind, data.stroke_direction[i], data.stroke(i)); });
   }
   for (int i = 0; i < K; ++i) {
     if (status[i] != Status::ok) {

@@ -120,7 +120,7 @@ TEST(Positions, LoopsCloseAndHookeAnglesRebuildTheAxis) {
         const Mat3 rebuilt = carrier * (Eigen::AngleAxisd(data.phi10(i), leg.hooke_axis) *
                                         Eigen::AngleAxisd(data.phi21(i), leg.hooke_second_axis)).toRotationMatrix();
         EXPECT_NEAR((rebuilt * leg.home_axis - data.leg_axis[i]).norm(), 0.0, 1e-14);
-        EXPECT_NEAR((data.leg_rotation[i] - rebuilt).norm(), 0.0, 1e-14);
+        EXPECT_NEAR((leg_orientations(model, data, i).leg - rebuilt).norm(), 0.0, 1e-14);
         const Vec3& second = c.axis[leg.layout.cross + 1];
         EXPECT_NEAR(second.dot(carrier * leg.hooke_axis), 0.0, 1e-15);
         EXPECT_NEAR(second.dot(data.leg_axis[i]), 0.0, 1e-15);
@@ -184,12 +184,12 @@ TEST(Velocities, AgreeWithFiniteDifferencesOfPositions) {
         EXPECT_NEAR(c.rate(hooke), rate(before.phi10(i), after.phi10(i)), kFiniteDifferenceTolerance);
         EXPECT_NEAR(c.rate(hooke + 1), rate(before.phi21(i), after.phi21(i)), kFiniteDifferenceTolerance);
         EXPECT_NEAR(now.stroke_rate(i), rate(before.stroke(i), after.stroke(i)), kFiniteDifferenceTolerance);
-        EXPECT_NEAR((c.omega[hooke] - angular_velocity(before.cross_rotation[i], after.cross_rotation[i],
-                                                       now.cross_rotation[i], kStep)).norm(),
-                    0.0, kFiniteDifferenceTolerance);
-        EXPECT_NEAR((c.omega[2] - angular_velocity(before.leg_rotation[i], after.leg_rotation[i],
-                                                   now.leg_rotation[i], kStep)).norm(),
-                    0.0, kFiniteDifferenceTolerance);
+        const LegOrientations b = leg_orientations(model, before, i), a = leg_orientations(model, after, i),
+                              n = leg_orientations(model, now, i);
+        EXPECT_NEAR((c.omega[hooke] - angular_velocity(b.cross, a.cross, n.cross, kStep)).norm(), 0.0,
+                    kFiniteDifferenceTolerance);
+        EXPECT_NEAR((c.omega[2] - angular_velocity(b.leg, a.leg, n.leg, kStep)).norm(), 0.0,
+                    kFiniteDifferenceTolerance);
         for (int m = 0; m < kLegBodies; ++m) {
           const Vec3 origin_rate = (after.leg[i].origin[m] - before.leg[i].origin[m]) / (2 * kStep);
           EXPECT_NEAR((c.velocity[m] - origin_rate).norm(), 0.0, kFiniteDifferenceTolerance);

@@ -14,6 +14,17 @@ namespace paradyn {
 // pose, and each leg's stroke, Hooke angles and bodies.
 Status positions(const Model& model, Data& data, VectorRef q);
 
+// The axes of leg `leg`'s cross, carrier Rot(u, phi10), and of its cylinder
+// and piston (PUS, RUS: its rod), carrier Rot(u, phi10) Rot(w0, phi21), in
+// base axes, the carrier the crank's turn for a RUS leg and else the
+// identity. After positions(), from what it left in Data (no stage needs
+// them); NaN where the leg's Hooke joint is singular.
+struct LegOrientations {
+  Mat3 cross;
+  Mat3 leg;
+};
+LegOrientations leg_orientations(const Model& model, const Data& data, int leg);
+
 // Velocities, eq. (11)-(15): every leg's relative joint rates, every body's
 // absolute angular velocity and the velocity of its reference point, the
 // n x k Jacobian from qd to the stroke rates, its inverse and the

@@ -80,9 +80,9 @@ struct DataOf {
   // at home): the identity but for a RUS leg's crank, Rot(motor axis, stroke).
   std::array<Mat3, kMaxLegs> carrier_rotation;
   std::array<Vec3, kMaxLegs> leg_axis;          // n, from the Hooke centre to the ball joint
-  std::array<Mat3, kMaxLegs> cross_rotation;    // carrier Rot(u, phi10)
-  std::array<Mat3, kMaxLegs> leg_rotation;      // cylinder, piston or rod: carrier Rot(u, phi10) Rot(w0, phi21)
   VecX stroke;                                  // lambda
+  // A RUS leg's crank angle's cosine and sine (its stroke's arctangent).
+  std::array<Vec2Of<S>, kMaxLegs> stroke_direction;
   VecX phi10, phi21;                            // the Hooke joint's angles, zero at home
   VecX hooke_sine;                              // sin psi = |n x u|: 0 where the leg lies along its Hooke axis
 
@@ -153,8 +153,7 @@ DataOf<S>::DataOf(const Model& model) : coordinates(model.coordinates()) {
     }
     for (Vec3* v : {&platform_arm[i], &ball_joint[i], &hooke_centre[i], &leg_axis[i]}) v->setZero();
     carrier_rotation[i].setIdentity();
-    cross_rotation[i].setIdentity();
-    leg_rotation[i].setIdentity();
+    stroke_direction[i] = Vec2Of<S>(S(1.0), S(0.0));
     leg_system[i].setZero();
     leg_system_inverse[i].setZero();
     ball_velocity_map[i].setZero(3, k);

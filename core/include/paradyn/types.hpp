@@ -16,6 +16,8 @@ using Mat3 = Eigen::Matrix3d;
 template <typename S>
 using Vec3Of = Eigen::Matrix<S, 3, 1>;
 template <typename S>
+using Vec2Of = Eigen::Matrix<S, 2, 1>;
+template <typename S>
 using Mat3Of = Eigen::Matrix<S, 3, 3>;
 
 // A member of the family has k coordinates (the passive chain's joints) and

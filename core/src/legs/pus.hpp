@@ -53,6 +53,10 @@ inline PusLeg resolve(const PusLeg&, const LegParameters& p, const std::string& 
 // The Hooke joint's first axis is fixed in the slider, which only translates.
 inline constexpr bool carrier_turns(const PusLeg&) { return false; }
 
+// The stroke is the slider's travel, which close_loop() sets.
+template <typename S>
+void finish_stroke(const PusLeg&, const Vec2Of<S>&, S&) {}
+
 // Its bodies' masses, and which of their terms in the chain's recursion are
 // exact zeros (chain.hpp).
 inline LegMasses masses(const PusLeg& pus) {
@@ -64,7 +68,7 @@ inline LegMasses masses(const PusLeg& pus) {
 // root that is zero at home.
 template <typename S>
 Status close_loop(const PusLeg& pus, const Leg& leg, double degenerate, const Vec3Of<S>& ball,
-                  Vec3Of<S>& hooke_centre, Vec3Of<S>& axis, S& stroke, Mat3Of<S>&) {
+                  Vec3Of<S>& hooke_centre, Vec3Of<S>& axis, S& stroke, Vec2Of<S>&, Mat3Of<S>&) {
   using std::sqrt;
   const Vec3Of<S> d = ball - leg.base;
   const Vec3& s = pus.slider_axis;
@@ -88,8 +92,9 @@ inline Vec3 home_axis(const PusLeg& pus, const std::string& key, const Leg& leg,
   if (pus.rod_length == (ball - leg.base).norm()) return toward;
   Vec3 centre, axis;
   double stroke = 0.0;
+  Vec2Of<double> direction;
   Mat3 carrier;
-  if (close_loop<double>(pus, leg, 0.0, ball, centre, axis, stroke, carrier) != Status::ok) {
+  if (close_loop<double>(pus, leg, 0.0, ball, centre, axis, stroke, direction, carrier) != Status::ok) {
     validation::reject(key + ".rod_length", "is too short to reach the ball joint from the slider at home", pus.rod_length);
   }
   return axis;

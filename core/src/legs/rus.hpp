@@ -125,14 +125,22 @@ inline LegMasses masses(const RusLeg& rus) {
 // The crank carries the Hooke joint: its first axis turns with the stroke.
 inline constexpr bool carrier_turns(const RusLeg&) { return true; }
 
-// eq. (9)-(10): the crank angle (crank_angle), the crank tip there and the
-// rod's axis; the crank's turn from home, Rot(a, lambda - lambda_home).
+// The crank angle, on (-pi, pi], from its cosine and sine.
+template <typename S>
+void finish_stroke(const RusLeg&, const Vec2Of<S>& direction, S& stroke) {
+  stroke = detail::fast_atan2(direction(1), direction(0));
+}
+
+// eq. (9)-(10): the crank angle's cosine and sine (crank_angle) in
+// direction, the crank tip there and the rod's axis; the crank's turn from
+// home, Rot(a, lambda - lambda_home). The angle itself is finish_stroke()'s.
 template <typename S>
 Status close_loop(const RusLeg& rus, const Leg& leg, double degenerate, const Vec3Of<S>& ball,
-                  Vec3Of<S>& hooke_centre, Vec3Of<S>& axis, S& stroke, Mat3Of<S>& carrier) {
+                  Vec3Of<S>& hooke_centre, Vec3Of<S>& axis, S&, Vec2Of<S>& direction, Mat3Of<S>& carrier) {
   S c(1.0), s(0.0);
   if (!crank_angle(rus, leg.base, ball, c, s)) return Status::unreachable_crank;
-  stroke = detail::fast_atan2(s, c);
+  direction(0) = c;
+  direction(1) = s;
   hooke_centre = crank_tip_at(rus, leg.base, c, s);
   // Rot(a, lambda - lambda_home)
   detail::rotation(rus.motor_axis, S(c * rus.cos_home + s * rus.sin_home), S(s * rus.cos_home - c * rus.sin_home),

@@ -62,12 +62,16 @@ inline LegMasses masses(const UpsLeg& ups) {
 // The Hooke joint's first axis is fixed in the base.
 inline constexpr bool carrier_turns(const UpsLeg&) { return false; }
 
+// The stroke is its length, which close_loop() sets.
+template <typename S>
+void finish_stroke(const UpsLeg&, const Vec2Of<S>&, S&) {}
+
 // eq. (9)-(10): the leg's axis n and stroke lambda32 = |A4 - A1| - closed
 // length, from the ball joint A4. `degenerate`: the length below which the
 // leg has no axis.
 template <typename S>
 Status close_loop(const UpsLeg& ups, const Leg& leg, double degenerate, const Vec3Of<S>& ball,
-                  Vec3Of<S>& hooke_centre, Vec3Of<S>& axis, S& stroke, Mat3Of<S>&) {
+                  Vec3Of<S>& hooke_centre, Vec3Of<S>& axis, S& stroke, Vec2Of<S>&, Mat3Of<S>&) {
   const Vec3Of<S> d = ball - leg.base;
   const S length = d.norm();
   if (!(length > degenerate)) return Status::degenerate_leg;
