@@ -114,21 +114,23 @@ Status positions(const Model& model, DataOf<S>& data, const Eigen::Matrix<S, K, 
   place_chain<S, K>(model, data, q);
   // Each step for every leg before the next: the legs are independent, so
   // their square roots and divisions overlap. The first leg that fails, in
-  // order, is reported.
-  // The arctangents come last, in a loop of their own: none of the steps
-  // needs them, and a leg's would otherwise hold up the next leg's.
+  // order, is reported. No step needs the arctangents (the Hooke angles, a
+  // RUS crank's angle): a leg's are taken while the next leg is placed, so
+  // that their long chains of products overlap its work, not wait on it.
   std::array<Status, K> status;
   std::array<HookeComponents<S>, K> hooke;
+  const auto angles = [&](int i) {
+    const Leg& leg = model.leg(i);
+    if (status[i] != Status::ok && !is_singular(status[i])) return;  // the loop did not close
+    hooke_angles(leg, hooke[i], data.phi10(i), data.phi21(i));
+    legs::visit(leg, [&](const auto& kind) { legs::finish_stroke(kind, data.stroke_direction[i], data.stroke(i)); });
+  };
   for (int i = 0; i < K; ++i) status[i] = close_leg_loop(model, data, i);
   for (int i = 0; i < K; ++i) {
     if (status[i] == Status::ok) status[i] = place_leg(model, data, i, hooke[i]);
+    if (i > 0) angles(i - 1);
   }
-  for (int i = 0; i < K; ++i) {
-    const Leg& leg = model.leg(i);
-    if (status[i] != Status::ok && !is_singular(status[i])) continue;  // the loop did not close
-    hooke_angles(leg, hooke[i], data.phi10(i), data.phi21(i));
-    legs::visit(leg, [&](const auto& kind) { legs::finish_stroke(kind, data.stroke_direction[i], data.stroke(i)); });
-  }
+  angles(K - 1);
   for (int i = 0; i < K; ++i) {
     if (status[i] != Status::ok) {
       data.failed_leg = i;
