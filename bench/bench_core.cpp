@@ -10,7 +10,7 @@
 // paradyn's for the preset). Prints one JSON object.
 //
 //   bench_core [--samples N] [--passes P]
-//   bench_core --count paper|stewart [--samples N]   evaluate only, untimed
+//   bench_core --count paper|stewart|rus_stewart|delta [--samples N]   evaluate only, untimed
 //
 // Every figure is the median over P passes of (time of one pass over all N
 // samples) / N, after one pass of warm-up. A stage alone is timed on blocks of

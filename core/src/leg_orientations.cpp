@@ -6,7 +6,8 @@ namespace paradyn {
 LegOrientations leg_orientations(const Model& model, const Data& data, int i) {
   const Leg& leg = model.leg(i);
   const Mat3& carrier = data.carrier_rotation[i];
-  const stages::HookeComponents<double> h = stages::hooke_components(leg, carrier, data.leg_axis[i]);
+  const bool turns = stages::carrier_turns(leg);
+  const stages::HookeComponents<double> h = stages::hooke_components(leg, turns, carrier, data.leg_axis[i]);
   LegOrientations out;
   if (!(h.sin_psi > 0.0)) {
     out.cross.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -20,7 +21,7 @@ LegOrientations leg_orientations(const Model& model, const Data& data, int i) {
   Mat3 phi21_rotation;
   detail::rotation(leg.hooke_second_axis, h.sin_psi * leg.sin_beta - h.u * leg.cos_beta,
                    h.sin_psi * leg.cos_beta + h.u * leg.sin_beta, phi21_rotation);
-  if (legs::visit(leg, [](const auto& kind) { return legs::carrier_turns(kind); })) out.cross = carrier * out.cross;
+  if (turns) out.cross = carrier * out.cross;
   out.leg.noalias() = out.cross * phi21_rotation;
   return out;
 }

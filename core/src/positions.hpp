@@ -57,10 +57,14 @@ struct HookeComponents {
   S u, w, v, sin_psi;
 };
 
+// Whether the leg's carrier turns with the stroke (a RUS crank) or is the base.
+inline bool carrier_turns(const Leg& leg) {
+  return legs::visit(leg, [](const auto& kind) { return legs::carrier_turns(kind); });
+}
+
 template <typename S>
-HookeComponents<S> hooke_components(const Leg& leg, const Mat3Of<S>& carrier, const Vec3Of<S>& axis) {
+HookeComponents<S> hooke_components(const Leg& leg, bool turns, const Mat3Of<S>& carrier, const Vec3Of<S>& axis) {
   using std::sqrt;
-  const bool turns = legs::visit(leg, [](const auto& kind) { return legs::carrier_turns(kind); });
   const Vec3Of<S> n = turns ? Vec3Of<S>(carrier.transpose() * axis) : axis;
   HookeComponents<S> h{n.dot(leg.hooke_axis), n.dot(leg.hooke_second_axis), n.dot(leg.hooke_normal), S(0.0)};
   h.sin_psi = sqrt(h.w * h.w + h.v * h.v);  // |n| = 1: no overflow
@@ -80,7 +84,8 @@ Status place_leg(const Model& model, DataOf<S>& data, int i, HookeComponents<S>&
                          data.leg[i]);
     });
   };
-  hooke = hooke_components(leg, carrier, data.leg_axis[i]);
+  const bool turns = carrier_turns(leg);
+  hooke = hooke_components(leg, turns, carrier, data.leg_axis[i]);
   data.hooke_sine(i) = hooke.sin_psi;
   if (!(hooke.sin_psi > 0.0)) {
     // The cross's second axis is undefined; the bodies' points and mass
@@ -91,7 +96,6 @@ Status place_leg(const Model& model, DataOf<S>& data, int i, HookeComponents<S>&
   // cos phi10 = v / sin psi, sin phi10 = -w / sin psi: Rot(u, phi10) w0 = cos phi10 w0 + sin phi10 v.
   const S cos_phi10 = hooke.v / hooke.sin_psi, sin_phi10 = -hooke.w / hooke.sin_psi;
   const Vec second = cos_phi10 * leg.hooke_second_axis + sin_phi10 * leg.hooke_normal;
-  const bool turns = legs::visit(leg, [](const auto& kind) { return legs::carrier_turns(kind); });
   place_bodies(turns ? Vec(carrier * second) : second);
   return Status::ok;
 }
