@@ -175,8 +175,8 @@ TEST(Interval, ChainOverABoxEnclosesEveryMotionInIt) {
     for (int trial = 0; trial < 6; ++trial) {
       const Model model(random.member(kind));
       const double width = trial % 2 == 0 ? 0.05 : 1e-9;
-      with_coordinates(model.coordinates(),
-                       [&](auto k) { expect_chain_enclosed<decltype(k)::value>(model, random, width); });
+      testing::with_member_coordinates(
+          model.coordinates(), [&](auto k) { expect_chain_enclosed<decltype(k)::value>(model, random, width); });
     }
   }
 }

@@ -112,7 +112,8 @@ TEST(Derivatives, OfTheStagesAreTheQuantitiesOtherStagesCompute) {
       const Model model(random.member(kind));
       const testing::Motion motion = testing::random_motion(random, model);
       const std::string name = kind_name(kind) + " #" + std::to_string(trial);
-      with_coordinates(model.coordinates(), [&](auto k) { check<decltype(k)::value>(model, motion, name); });
+      testing::with_member_coordinates(model.coordinates(),
+                                       [&](auto k) { check<decltype(k)::value>(model, motion, name); });
     }
   }
 }

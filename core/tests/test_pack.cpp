@@ -91,7 +91,7 @@ TEST(Pack, EachLaneIsItsSampleEvaluatedAlone) {
       const Model model(mechanism);
       const std::string name = kind_name(kind) + " #" + std::to_string(trial);
       // The builds' widths (2 and 4) and a wider one, whichever this build runs.
-      with_coordinates(model.coordinates(), [&](auto k) {
+      testing::with_member_coordinates(model.coordinates(), [&](auto k) {
         constexpr int K = decltype(k)::value;
         check<K, 2>(model, random, name);
         check<K, 4>(model, random, name);

@@ -10,6 +10,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "paradyn/paradyn.hpp"
@@ -21,6 +22,20 @@ namespace paradyn::testing {
 enum class Kind { paper, gough_stewart, tricept, hexaglide, pus3, rus_stewart, delta };
 inline const std::vector<Kind> kKinds = {Kind::paper, Kind::gough_stewart, Kind::tricept, Kind::hexaglide,
                                          Kind::pus3,  Kind::rus_stewart,   Kind::delta};
+// f(std::integral_constant<int, K>) for a random member's k: 3 or 6, the
+// only counts of kKinds' shapes, so that a test templated on K compiles
+// only those two. Any other k is a failure of the test, not a skip.
+template <typename F>
+void with_member_coordinates(int k, F&& f) {
+  if (k == 3) {
+    f(std::integral_constant<int, 3>{});
+  } else if (k == 6) {
+    f(std::integral_constant<int, 6>{});
+  } else {
+    throw std::logic_error("a random member has " + std::to_string(k) + " coordinates, not 3 or 6");
+  }
+}
+
 inline std::string kind_name(Kind kind) {
   switch (kind) {
     case Kind::paper: return "paper";
