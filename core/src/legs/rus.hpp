@@ -133,10 +133,11 @@ void finish_stroke(const RusLeg&, const Vec2Of<S>& direction, S& stroke) {
 
 // eq. (9)-(10): the crank angle's cosine and sine (crank_angle) in
 // direction, the crank tip there and the rod's axis; the crank's turn from
-// home, Rot(a, lambda - lambda_home). The angle itself is finish_stroke()'s.
+// home, Rot(a, lambda - lambda_home). The angle itself is finish_stroke()'s,
+// which positions() takes for the legs it places; a degenerate rod's here.
 template <typename S>
 Status close_loop(const RusLeg& rus, const Leg& leg, double degenerate, const Vec3Of<S>& ball,
-                  Vec3Of<S>& hooke_centre, Vec3Of<S>& axis, S&, Vec2Of<S>& direction, Mat3Of<S>& carrier) {
+                  Vec3Of<S>& hooke_centre, Vec3Of<S>& axis, S& stroke, Vec2Of<S>& direction, Mat3Of<S>& carrier) {
   S c(1.0), s(0.0);
   if (!crank_angle(rus, leg.base, ball, c, s)) return Status::unreachable_crank;
   direction(0) = c;
@@ -147,7 +148,10 @@ Status close_loop(const RusLeg& rus, const Leg& leg, double degenerate, const Ve
                    carrier);
   const Vec3Of<S> rod = ball - hooke_centre;
   const S length = rod.norm();
-  if (!(length > degenerate)) return Status::degenerate_leg;
+  if (!(length > degenerate)) {
+    finish_stroke(rus, direction, stroke);  // the crank's angle was found
+    return Status::degenerate_leg;
+  }
   axis = rod / length;
   return Status::ok;
 }
