@@ -254,7 +254,8 @@ const char* axis_name(OutputAxis axis) {
 const char* needs_name(OutputNeeds needs) {
   switch (needs) {
     case OutputNeeds::nothing:
-    case OutputNeeds::virtual_rates: return "";
+    case OutputNeeds::virtual_rates:
+    case OutputNeeds::orientations: return "";
     case OutputNeeds::diagnostics: return "diagnostics";
     case OutputNeeds::reactions: return "reactions";
     case OutputNeeds::regressor: return "regressor";

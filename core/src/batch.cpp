@@ -193,10 +193,11 @@ const std::vector<Output>& outputs() {
        [](S s, double* o) { per_leg(s, o, [&](int i) { return s.data.leg[i].epsilon[2]; }); }},
       {"cross_rotation", {L, X, X}, "-", "orientation of the cross, C Rot(u, phi10)",
        Stage::positions,
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return leg_orientations(s.model, s.data, i).cross; }); }},
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.orientations[i].cross; }); },
+       OutputNeeds::orientations},
       {"leg_rotation", {L, X, X}, "-", "orientation of the cylinder and piston (PUS, RUS: the rod), C Rot(u, phi10) Rot(w0, phi21), C the crank's (RUS) or 1",
        Stage::positions,
-       [](S s, double* o) { per_leg(s, o, [&](int i) { return leg_orientations(s.model, s.data, i).leg; }); }},
+       [](S s, double* o) { per_leg(s, o, [&](int i) { return s.orientations[i].leg; }); }, OutputNeeds::orientations},
       // Virtual velocities, eq. (16): [actuator j, ...] for a unit rate of actuator j alone.
       {"virtual_rates", {L, L, X}, "per m/s", "eq. (16): [actuator, leg, joint] the leg joints' rates",
        Stage::velocities,
@@ -502,6 +503,7 @@ Batch::Batch(const Model& model, std::vector<BatchColumn> columns, BatchOptions 
   for (const BatchColumn& c : columns_) {
     reactions_ |= c.output->needs == OutputNeeds::reactions;
     diagnostics_ |= c.output->needs == OutputNeeds::diagnostics;
+    orientations_ |= c.output->needs == OutputNeeds::orientations;
     virtual_rates_ |= c.output->needs == OutputNeeds::virtual_rates || c.output->needs == OutputNeeds::regressor;
     packed &= SamplePacks::serves(model_, *c.output);
   }
@@ -529,6 +531,9 @@ Status Batch::evaluate(VectorRef q, VectorRef qd, VectorRef qdd, std::size_t ind
   if (reactions_ && singular_) undefined_reactions(model_.legs(), reactions_values_);
   if (virtual_rates_ && data_.stage >= Stage::velocities) virtual_velocities(model_, data_);
   if (diagnostics_ || options_.limits) diagnostics(model_, data_, diagnostics_values_);
+  if (orientations_) {
+    for (int i = 0; i < model_.legs(); ++i) orientations_values_[i] = leg_orientations(model_, data_, i);
+  }
   return status;
 }
 
@@ -540,7 +545,7 @@ void Batch::write(const Output& output, double* out) const {
     for (Eigen::Index r = 0; r < values.rows; ++r)
       for (Eigen::Index c = 0; c < values.cols; ++c) *out++ = values(r, c);
   } else {
-    output.write.function({model_, data_, diagnostics_values_, reactions_values_}, out);
+    output.write.function({model_, data_, diagnostics_values_, reactions_values_, orientations_values_}, out);
   }
 }
 

@@ -4,6 +4,7 @@
 // another sample's values). Allocation-free per sample; one Batch per thread.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -25,8 +26,9 @@ namespace paradyn {
 enum class OutputAxis : std::uint8_t { leg, coordinate, three, parameter };
 
 // What an output needs computed beyond the inverse model. The reactions'
-// and the regressor's outputs are computed only when asked for by name.
-enum class OutputNeeds : std::uint8_t { nothing, diagnostics, reactions, virtual_rates, regressor };
+// and the regressor's outputs are computed only when asked for by name;
+// the legs' bodies' orientations once a sample for the outputs that read them.
+enum class OutputNeeds : std::uint8_t { nothing, diagnostics, reactions, virtual_rates, regressor, orientations };
 
 // The robots an output exists for.
 enum class OutputFor : std::uint8_t { every_robot, paper_robot, friction };
@@ -45,6 +47,7 @@ struct SampleView {
   const Data& data;
   const Diagnostics& diagnostics;
   const Reactions& reactions;
+  const std::array<LegOrientations, kMaxLegs>& orientations;
 };
 
 // The field of Data that an output is a copy of. A batch writes these
@@ -155,10 +158,11 @@ class Batch {
   const Model& model_;
   std::vector<BatchColumn> columns_;
   BatchOptions options_;
-  bool reactions_ = false, diagnostics_ = false, virtual_rates_ = false;
+  bool reactions_ = false, diagnostics_ = false, virtual_rates_ = false, orientations_ = false;
   Data data_;
   Diagnostics diagnostics_values_;
   Reactions reactions_values_;
+  std::array<LegOrientations, kMaxLegs> orientations_values_;
   LimitValues limit_values_;
   LimitReport limit_report_;
   SampleFailure failure_;
