@@ -1,8 +1,10 @@
-"""A subset of the outputs: the same values as the full batch, and no others."""
+"""The outputs: a subset has the values of the full batch and no others;
+each sample has its own bodies' orientations."""
 
 import numpy as np
 import pytest
 from conftest import random_motion
+from presets import EXAMPLES
 
 import paradyn
 
@@ -49,7 +51,6 @@ def test_each_sample_gets_its_own_bodies_orientations(name, rng):
     each sample's own: rotations that carry the leg's home axis to its axis
     now, and whose relative turn is about one axis fixed in the cross (the
     Hooke joint's second) at every sample."""
-    from presets import EXAMPLES
     robot = paradyn.Robot.from_config(EXAMPLES / f"{name}.toml")
     k, n = len(robot.home), 50
     reach = 0.02 if name == "rus_stewart" else 0.05
