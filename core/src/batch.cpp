@@ -7,7 +7,7 @@
 #include "accelerations.hpp"
 #include "checked_input.hpp"
 #include "inverse_dynamics.hpp"
-#include "pack.hpp"
+#include "sample_packs.hpp"
 #include "paradyn/energy.hpp"
 #include "paradyn/parallel.hpp"
 #include "paradyn/regressor.hpp"
@@ -437,25 +437,19 @@ FieldValues<S> field_values(const DataOf<S>& data, DataField field) {
 }  // namespace
 
 // The samples of a batch through the stages W at a time, one per lane of a
-// pack (pack.hpp), for the outputs that copy a field of Data; the members,
-// those of k coordinates compiled for it (the paper's robot and the others
-// of three, the platforms of six).
+// pack, for the outputs that copy a field of Data.
 struct SamplePacks {
   static constexpr int kWidth = kPackWidth;
-  using P = Pack<kWidth>;
+  using P = detail::SamplePack;
   static bool serves(const Model& model, const Output& output) {
-    const int k = model.coordinates();
-    return (k == 3 || k == 6) && output.write.field;
+    return detail::packs_serve(model) && output.write.field;
   }
 
   explicit SamplePacks(const Model& model) : data(model) {}
   DataOf<P> data;
 
-  // Samples s..s+W-1 through positions to inverse dynamics; false where one
-  // of them would not be a regular sample of evaluate() (non-finite input,
-  // a failure, a singularity, a non-finite result): those go one by one.
   bool run(const Model& model, const double* q, const double* qd, const double* qdd, std::size_t s) {
-    return model.coordinates() == 3 ? run_k<3>(model, q, qd, qdd, s) : run_k<6>(model, q, qd, qdd, s);
+    return detail::evaluate_pack(model, data, q, qd, qdd, s, Stage::dynamics);
   }
 
   // The W samples' values of a field, lane l's at out + l * size; whether
@@ -472,30 +466,44 @@ struct SamplePacks {
     }
     return !bool(!finite);
   }
-
- private:
-  template <int K>
-  bool run_k(const Model& model, const double* q, const double* qd, const double* qdd, std::size_t s) {
-    using Vector = Eigen::Matrix<P, K, 1>;
-    Vector pq, pqd, pqdd;
-    for (int l = 0; l < kWidth; ++l) {
-      const std::size_t offset = (s + static_cast<std::size_t>(l)) * K;
-      for (int j = 0; j < K; ++j) {
-        pq(j).set(l, q[offset + j]);
-        pqd(j).set(l, qd[offset + j]);
-        pqdd(j).set(l, qdd[offset + j]);
-      }
-    }
-    if (!detail::all_finite(pq) || !detail::all_finite(pqd) || !detail::all_finite(pqdd) ||
-        stages::positions<P, K>(model, data, pq) != Status::ok ||
-        stages::velocities<P, K>(model, data, pqd) != Status::ok ||
-        stages::accelerations<P, K>(model, data, pqdd) != Status::ok) {
-      return false;
-    }
-    stages::inverse_dynamics<P, K>(model, data);
-    return detail::finite_results(data);
-  }
 };
+
+namespace detail {
+namespace {
+
+template <int K>
+bool evaluate_pack_k(const Model& model, DataOf<SamplePack>& data, const double* q, const double* qd,
+                     const double* qdd, std::size_t s, Stage last) {
+  using Vector = Eigen::Matrix<SamplePack, K, 1>;
+  Vector pq, pqd = Vector::Zero(), pqdd = Vector::Zero();
+  for (int l = 0; l < kPackWidth; ++l) {
+    const std::size_t offset = (s + static_cast<std::size_t>(l)) * K;
+    for (int j = 0; j < K; ++j) {
+      pq(j).set(l, q[offset + j]);
+      if (qd) pqd(j).set(l, qd[offset + j]);
+      if (qdd) pqdd(j).set(l, qdd[offset + j]);
+    }
+  }
+  if (!all_finite(pq) || !all_finite(pqd) || !all_finite(pqdd) ||
+      stages::positions<SamplePack, K>(model, data, pq) != Status::ok ||
+      stages::velocities<SamplePack, K>(model, data, pqd) != Status::ok) {
+    return false;
+  }
+  if (last < Stage::dynamics) return true;
+  if (stages::accelerations<SamplePack, K>(model, data, pqdd) != Status::ok) return false;
+  stages::inverse_dynamics<SamplePack, K>(model, data);
+  return finite_results(data);
+}
+
+}  // namespace
+
+bool evaluate_pack(const Model& model, DataOf<SamplePack>& data, const double* q, const double* qd,
+                   const double* qdd, std::size_t s, Stage last) {
+  return model.coordinates() == 3 ? evaluate_pack_k<3>(model, data, q, qd, qdd, s, last)
+                                  : evaluate_pack_k<6>(model, data, q, qd, qdd, s, last);
+}
+
+}  // namespace detail
 
 Batch::Batch(const Model& model, std::vector<BatchColumn> columns, BatchOptions options)
     : model_(model), columns_(std::move(columns)), options_(options), data_(model) {
