@@ -177,11 +177,12 @@ nb::dict measure_poses_batch(const Model& model, Samples q, const Limits& limits
   OutputArray<double> stroke({n, k}), hooke({n, k}), ball({n, k}), tilt({n}), leg_cond({n, k}), det({n}), cond({n});
   OutputArray<double> static_force({n, k}), payload({n});
   parallel_for(n, thread_count(n, threads), [&](unsigned, size_t begin, size_t end) {
-    Data data(model);
-    PoseMeasures m;
+    PoseBatch poses(model, limits, statics);
+    const Data& data = poses.data();
+    const PoseMeasures& m = poses.measures();
     const VecX nan = VecX::Constant(k, NAN);
     for (size_t s = begin; s < end; ++s) {
-      const Status st = measure_pose(model, data, row(q, s), limits, statics, m);
+      const Status st = poses.measure(q.data(), s, end);
       status.data[s] = static_cast<std::uint8_t>(st);
       const bool measured = st == Status::ok;
       within.data[s] = measured && m.within_limits;

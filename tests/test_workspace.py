@@ -413,7 +413,8 @@ def test_given_ranges_and_fixed_coordinates_of_a_grid(paper_robot):
 
 def test_slices_and_the_line_at_home_of_a_map(paper_robot):
     """A slice with the grid's own plane values is the grid's slice, computed
-    again; default slices lie inside the reachable range, to the centimetre."""
+    again (to round-off); default slices lie inside the reachable range, to
+    the centimetre."""
     axes = grid_axes(paper_robot, points=(9, 11), **DESIGN_LIMITS)
     grid = paradyn.workspace_map(paper_robot, *axes, **DESIGN_LIMITS)
     values = default_slices(grid)
@@ -424,7 +425,8 @@ def test_slices_and_the_line_at_home_of_a_map(paper_robot):
     for one, i in zip(slices, (3, 5)):
         assert one.reachable.shape == (1, 11, 11) and one.slice_axis == 0 and one.plane == (1, 2)
         np.testing.assert_array_equal(one.reachable[0], grid.reachable[i])
-        np.testing.assert_array_equal(one.payload[0], grid.payload[i])
+        # A pose measured in a pack of poses and alone agree to round-off (PoseBatch).
+        np.testing.assert_allclose(one.payload[0], grid.payload[i], rtol=1e-12)
     line = line_at_home(paper_robot, grid, **DESIGN_LIMITS)
     assert line.reachable.shape == (20 * 9, 1, 1) and line.axes[1].tolist() == line.axes[2].tolist() == [0.0]
     assert line.axes[0][0] == axes[0][0] and line.axes[0][-1] == axes[0][-1] and np.isnan(line.payload).all()

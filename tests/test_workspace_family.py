@@ -159,6 +159,25 @@ def test_the_inverse_model_agrees_with_the_map_pose_by_pose(name, orientation, o
             robot.evaluate_one(pose, np.zeros(6), np.zeros(6))
 
 
+def test_a_map_measures_each_pose_as_that_pose_alone(presets):
+    """A map's poses go through the core several at once (packs of poses)
+    and split over threads; each pose mapped on its own gives the same
+    measures, to round-off, and the same verdict."""
+    robot = presets["gough_stewart"]
+    h = robot.home
+    limits = preset_limits("gough_stewart")
+    grid = (np.linspace(-0.4, 0.4, 5), np.linspace(-0.3, 0.3, 3), h[2] + np.linspace(-0.3, 0.3, 7), h[3], h[4], h[5])
+    w = paradyn.workspace_map(robot, *grid, threads=2, **limits)
+    assert 0 < w.reachable.sum() < w.reachable.size
+    for index in np.ndindex(w.reachable.shape):
+        alone = paradyn.workspace_map(robot, *(axis[i] for axis, i in zip(w.axes, index)), **limits)
+        assert alone.status.item() == w.status[index] and alone.reachable.item() == w.reachable[index]
+        for key in ("stroke", "hooke_angle", "ball_angle", "platform_tilt", "leg_cond", "jacobian_det",
+                    "jacobian_cond", "static_force", "payload"):
+            np.testing.assert_allclose(getattr(alone, key).reshape(-1), np.reshape(getattr(w, key)[index], -1),
+                                       rtol=1e-10, atol=1e-12, err_msg=f"{key} at {index}")
+
+
 LIMIT_MEASURES = {  # the measure each limit bounds, and on which side
     "stroke_min": (lambda w: w.stroke.min(axis=-1), "above"),
     "stroke_max": (lambda w: w.stroke.max(axis=-1), "below"),

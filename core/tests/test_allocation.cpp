@@ -151,6 +151,9 @@ TEST(Allocation, NoneInTheLoopOfEveryKind) {
     LimitValues values;
     LimitReport report;
     PoseMeasures measures;
+    PoseBatch poses(model, limits, true);
+    std::vector<double> rows;
+    for (const testing::Motion& m : motions) rows.insert(rows.end(), m.q0.data(), m.q0.data() + m.q0.size());
     const ComputedTorque computed_torque(model, ControlGains{});
     const StrokePD stroke_pd(model, ControlGains{});
     Data scratch(model);
@@ -179,6 +182,8 @@ TEST(Allocation, NoneInTheLoopOfEveryKind) {
         sink += newton.residual;
         if (measure_pose(model, data, m.q0, limits, true, measures) != Status::ok) ++failures;
         sink += measures.diagnostics.jacobian_condition;
+        if (poses.measure(rows.data(), s, motions.size()) != Status::ok) ++failures;
+        sink += poses.measures().diagnostics.jacobian_condition;
         if (forward_dynamics(model, data, m.q0, m.qd0, strokes, qdd) != Status::ok) ++failures;
         if (natural_frequencies(model, data, hydraulics, vibration) != Status::ok) ++failures;
         sink += vibration.frequency.sum();

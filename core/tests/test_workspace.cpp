@@ -2,6 +2,9 @@
 // the static payload against the inverse dynamics with the payload's mass
 // added.
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -105,6 +108,70 @@ TEST(Workspace, SingularPosesAreMeasuredAndOutside) {
   EXPECT_GT(out.diagnostics.jacobian_condition, model.singularity_condition());
   EXPECT_NEAR(out.jacobian_determinant, 0.0, 1e-14);
   EXPECT_EQ(out.payload, 0.0);
+}
+
+// PoseBatch against measure_pose() pose by pose, on rows whose packs hold
+// regular poses, a singular one (the paper's robot), one the legs cannot
+// take and a NaN, and a count that leaves a tail: every status and measure
+// alike, to round-off; det J as Eigen's LU gives it.
+TEST(Workspace, PoseBatchMeasuresEachPoseAsMeasurePose) {
+  Random random(37);
+  const auto near = [](double a, double b) {
+    return (std::isnan(a) && std::isnan(b)) || a == b || std::abs(a - b) <= 1e-10 * std::max(1.0, std::abs(b));
+  };
+  for (const auto kind : kKinds) {
+    for (int trial = 0; trial < 3; ++trial) {
+      const Model model(random.member(kind));
+      const int k = model.coordinates();
+      const int n = 39;
+      std::vector<double> rows;
+      for (int s = 0; s < n; ++s) {
+        VecX q = random.pose(model);
+        if (s == 9) q(0) += 100.0;  // out of the legs' reach
+        if (s == 14) q(k - 1) = std::nan("");
+        if (s == 21 && kind == testing::Kind::paper) q = testing::singular_pose(model);
+        rows.insert(rows.end(), q.data(), q.data() + k);
+      }
+      Limits limits;
+      limits.hooke_angle_max = random.uniform(0.05, 0.4);
+      limits.force_max = random.uniform(10.0, 1e4);
+      for (const bool statics : {false, true}) {
+        PoseBatch poses(model, limits, statics);
+        Data data(model);
+        PoseMeasures expected;
+        for (int s = 0; s < n; ++s) {
+          const Status status = poses.measure(rows.data(), s, n);
+          const std::string where = kind_name(kind) + " pose " + std::to_string(s);
+          ASSERT_EQ(status, measure_pose(model, data, Eigen::Map<const Eigen::VectorXd>(&rows[s * k], k), limits,
+                                         statics, expected))
+              << where;
+          if (status != Status::ok) continue;
+          const double det = Eigen::MatrixXd(data.jacobian).determinant();  // Eigen's LU, not the core's
+          EXPECT_NEAR(expected.jacobian_determinant, det, 1e-10 * std::max(1.0, std::abs(det))) << where;
+          const PoseMeasures& got = poses.measures();
+          EXPECT_EQ(got.singular, expected.singular) << where;
+          EXPECT_EQ(got.within_limits, expected.within_limits) << where;
+          const Diagnostics &a = got.diagnostics, &b = expected.diagnostics;
+          std::vector<std::pair<double, double>> values = {{a.jacobian_condition, b.jacobian_condition},
+                                                           {a.platform_tilt, b.platform_tilt},
+                                                           {got.jacobian_determinant, expected.jacobian_determinant},
+                                                           {got.payload, expected.payload}};
+          for (int i = 0; i < k; ++i) {
+            values.insert(values.end(), {{a.leg_condition(i), b.leg_condition(i)},
+                                         {a.hooke_angle(i), b.hooke_angle(i)},
+                                         {a.ball_angle(i), b.ball_angle(i)},
+                                         {got.static_force(i), expected.static_force(i)},
+                                         {got.payload_gain(i), expected.payload_gain(i)},
+                                         {poses.data().stroke(i), data.stroke(i)}});
+          }
+          for (std::size_t v = 0; v < values.size(); ++v) {
+            EXPECT_TRUE(near(values[v].first, values[v].second))
+                << where << " value " << v << ": " << values[v].first << " vs " << values[v].second;
+          }
+        }
+      }
+    }
+  }
 }
 
 // A point mass m at G is the platform with mass m4 + m and its centre of mass

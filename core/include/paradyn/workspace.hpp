@@ -2,6 +2,9 @@
 // each pose is (the singularity measure, the static payload).
 #pragma once
 
+#include <cstddef>
+#include <memory>
+
 #include "paradyn/data.hpp"
 #include "paradyn/diagnostics.hpp"
 #include "paradyn/limits.hpp"
@@ -35,5 +38,37 @@ void static_payload(const Model& model, const Data& data, double force_max, Pose
 // evaluated (the measures are then incomplete), else ok.
 Status measure_pose(const Model& model, Data& data, VectorRef q, const Limits& limits, bool statics,
                     PoseMeasures& out);
+
+// measure_pose() of many poses, several at once: the rows of q (k values
+// each) go through the stages in packs of samples (src/pack.hpp) for the
+// members of three and of six coordinates, and one by one otherwise or
+// where a pack holds a pose that is not regular (one the legs cannot take,
+// a singular one, a non-finite force). Each pose's measures equal
+// measure_pose()'s to round-off. Make one per thread; it allocates nothing
+// per pose.
+class PoseBatch {
+ public:
+  PoseBatch(const Model& model, const Limits& limits, bool statics);
+  ~PoseBatch();
+  PoseBatch(const PoseBatch&) = delete;
+  PoseBatch& operator=(const PoseBatch&) = delete;
+
+  // Pose s of the rows q, of which those before `end` may be measured with
+  // it: measure_pose()'s status, its measures in measures() and its Data
+  // (the strokes, the forces and the Jacobian) in data(). Take the poses of
+  // one q in order: each pack is measured once, at its first pose.
+  Status measure(const double* q, std::size_t s, std::size_t end);
+  const Data& data() const { return data_; }
+  const PoseMeasures& measures() const { return measures_; }
+
+ private:
+  struct Packs;
+  const Model& model_;
+  const Limits limits_;
+  const bool statics_;
+  Data data_;
+  PoseMeasures measures_;
+  std::unique_ptr<Packs> packs_;  // null: one pose at a time
+};
 
 }  // namespace paradyn
