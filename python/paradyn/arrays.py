@@ -65,6 +65,20 @@ def vectors(name, value, width) -> tuple[np.ndarray, bool]:
     return array, single
 
 
+def grid_points(axes) -> np.ndarray:
+    """Every point of the grid of 1-D `axes`, shape (points, len(axes)), the
+    last axis varying fastest (``np.meshgrid(..., indexing="ij")``'s order).
+
+    Written column by column into one array: stacking meshgrid's copies took
+    a quarter of a second for a million 6-D points.
+    """
+    shape = tuple(len(axis) for axis in axes)
+    points = np.empty(shape + (len(axes),))
+    for j, axis in enumerate(axes):
+        points[..., j] = np.reshape(axis, [-1 if a == j else 1 for a in range(len(axes))])
+    return points.reshape(-1, len(axes))
+
+
 def check_finite(name, array, error=MotionError):
     """Raise `error` at the first NaN or infinity of `array`, naming its index.
 

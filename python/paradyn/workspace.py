@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _core
-from .arrays import check_finite, thread_count
+from .arrays import check_finite, grid_points, thread_count
 from .errors import MotionError
 from .limits import Limits, resolve_limits
 
@@ -329,7 +329,7 @@ def workspace_map(robot, *axes, stroke_min=None, stroke_max=None, hooke_angle_ma
         raise MotionError(f"grid of {math.prod(shape)} poses: at most {MAX_POSES} at once")
     limits = resolve_limits(robot, stroke_min=stroke_min, stroke_max=stroke_max, hooke_angle_max=hooke_angle_max,
                             ball_angle_max=ball_angle_max, platform_tilt_max=platform_tilt_max, force_max=force_max)
-    grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(names))
+    grid = grid_points(axes)
     out = _core.measure_poses_batch(robot.model, grid, limits.core(), bool(statics), thread_count(threads))
     arrays = {key: value.reshape(shape + value.shape[1:]) for key, value in out.items()}
     mapped = tuple(a for a, n in enumerate(shape) if n > 1)

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from ..arrays import grid_points
 from .spec import Study
 
 
@@ -26,7 +27,7 @@ def sample_designs(study: Study) -> np.ndarray:
     sample, parameters = study.sample, study.parameters
     if sample.method == "grid":
         axes = [parameter.grid() for parameter in parameters]
-        return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(parameters))
+        return grid_points(axes)
     if sample.method == "random":
         unit = np.random.default_rng(sample.seed).random((sample.designs, len(parameters)))
     else:
