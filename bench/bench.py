@@ -53,6 +53,11 @@ What is timed (see docs/performance.md):
   just before the call, for the actuator outputs and for every output.
 * ``threads_speedup_2``: batch time at N = 1e6 with threads=1 over threads=2,
   actuator outputs.
+* ``workspace_stewart_1e6_s``: ``paradyn.workspace_map`` of the Gough–Stewart
+  preset's constant-orientation workspace at its home orientation, 100^3 =
+  1e6 positions (x, y in [-0.5, 0.5] m, z in [0.5, 1.5] m), with the statics
+  (its default), all cores, best of 3 (seconds for the whole map);
+  ``workspace_stewart_1e6_no_statics_s``: the same without them.
 * ``core_build``: the build of the core that ran (``paradyn._core.build``).
 """
 
@@ -116,6 +121,19 @@ def batch_ns(robot, n, repeats, threads=None, outputs=None, motion=random_motion
         times.append(time.perf_counter() - start)
         del results  # as a caller that keeps one result at a time
     return 1e9 * statistics.median(times) / n
+
+
+def workspace_map_s(robot, points, statics, repeat=3):
+    """Best of `repeat` wall-clock seconds of the Gough-Stewart preset's
+    constant-orientation map of points^3 positions at its home orientation."""
+    lateral, height = np.linspace(-0.5, 0.5, points), np.linspace(0.5, 1.5, points)
+    orientation = robot.home[3:]
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        paradyn.workspace_map(robot, lateral, lateral, height, *orientation, statics=statics)
+        times.append(time.perf_counter() - start)
+    return min(times)
 
 
 def single_us(robot, calls, motion=random_motion):
@@ -565,6 +583,10 @@ def main():
     two = batch_ns(robot, sizes["1e6"], repeats["1e6"], threads=2, outputs=ACTUATOR_OUTPUTS)
     result.update(py_batch_ns_1e6_threads_1=one, py_batch_ns_1e6_threads_2=two, threads_speedup_2=one / two)
 
+    points = 30 if quick else 100
+    result.update(workspace_stewart_1e6_s=workspace_map_s(stewart, points, True),
+                  workspace_stewart_1e6_no_statics_s=workspace_map_s(stewart, points, False))
+
     result.update(import_s=start_up_s(["-c", "import paradyn"]), cli_help_s=start_up_s(["paradyn", "--help"]),
                   run_example_s=start_up_s(["paradyn", "run", "--quiet"]))
 
@@ -647,6 +669,9 @@ def main():
         ("  Gough-Stewart", result["base_parameters_stewart_s"], "s", ""),
         (f"Identification of {run_length} at 1 kHz, paper", result["identification_paper_s"], "s", ""),
         ("  Gough-Stewart", result["identification_stewart_s"], "s", ""),
+        (f"Gough-Stewart workspace map, {points**3:,} poses, statics", result["workspace_stewart_1e6_s"], "s",
+         "<= 1"),
+        ("  the same without statics", result["workspace_stewart_1e6_no_statics_s"], "s", ""),
         ("import paradyn, a fresh process (median of 5)", result["import_s"], "s", "<= 0.25"),
         ("paradyn --help", result["cli_help_s"], "s", "<= 0.4"),
         ("paradyn run, the paper's example", result["run_example_s"], "s", "<= 1.2"),

@@ -1,6 +1,7 @@
 // Times the paradyn core per sample: the whole pipeline (evaluate), the
-// batch of the actuators' outputs on one thread (run_batch, in packs), each
-// stage alone, Newton-Euler and the diagnostics, over random samples inside
+// batch of the actuators' outputs on one thread (run_batch, in packs), the
+// workspace measures with statics (PoseBatch, in packs, and measure_pose()
+// one pose at a time), each stage alone, Newton-Euler and the diagnostics, over random samples inside
 // the workspace, and the equations of motion (forward dynamics, one RK4 step
 // of 1 ms) under each sample's own actuator forces, for the paper's robot and
 // for the Gough-Stewart platform of examples/gough_stewart.toml (keys
@@ -316,6 +317,35 @@ class Bench {
     return median(ns);
   }
 
+  // ns per pose of the workspace measures with statics and no limits, one
+  // thread, at the samples' q: a PoseBatch (in packs for 3 or 6
+  // coordinates), or measure_pose() one pose at a time.
+  double workspace(bool packed) {
+    const size_t n = samples_.q.size();
+    const int k = model_.coordinates();
+    std::vector<double> q;
+    for (size_t s = 0; s < n; ++s) q.insert(q.end(), samples_.q[s].data(), samples_.q[s].data() + k);
+    const Limits limits;
+    PoseBatch poses(model_, limits, true);
+    Data& data = block_[0];
+    PoseMeasures measures;
+    std::vector<double> ns;
+    for (int pass = -1; pass < passes_; ++pass) {
+      const Clock::time_point t0 = Clock::now();
+      for (size_t s = 0; s < n; ++s) {
+        const Status status =
+            packed ? poses.measure(q.data(), s, n) : measure_pose(model_, data, samples_.q[s], limits, true, measures);
+        if (status != Status::ok) {
+          std::fprintf(stderr, "bench_core: a workspace pose failed: %s\n", describe(status));
+          std::exit(1);
+        }
+      }
+      if (pass >= 0) ns.push_back(1e9 * seconds(Clock::now() - t0) / static_cast<double>(n));
+      checksum_ += packed ? poses.measures().jacobian_determinant : measures.jacobian_determinant;
+    }
+    return median(ns);
+  }
+
   double checksum() const { return checksum_; }
 
  private:
@@ -442,18 +472,20 @@ std::string bench_member(const Model& model, size_t n, int passes, const std::st
   });
   const auto [t_pipeline, t_p99] = bench.pipeline();
   const double t_batch = bench.batch();
+  const double t_workspace = bench.workspace(true), t_workspace_one_by_one = bench.workspace(false);
   checksum += bench.checksum();
-  char text[1024];
+  char text[2048];
   std::snprintf(text, sizeof text,
                 "\"%spipeline_ns\": %.1f, \"%spipeline_p99_ns\": %.1f, \"%spositions_ns\": %.1f, "
                 "\"%svelocities_ns\": %.1f, \"%saccelerations_ns\": %.1f, \"%svirtual_velocities_ns\": %.1f, "
                 "\"%sinverse_dynamics_ns\": %.1f, \"%snewton_euler_ns\": %.1f, \"%sdiagnostics_ns\": %.1f, "
                 "\"%sforward_dynamics_ns\": %.1f, \"%srk4_step_ns\": %.1f, \"%sregressor_ns\": %.1f, "
-                "\"%sbatch_ns\": %.1f",
+                "\"%sbatch_ns\": %.1f, \"%sworkspace_ns\": %.1f, \"%sworkspace_one_by_one_ns\": %.1f",
                 prefix.c_str(), t_pipeline, prefix.c_str(), t_p99, prefix.c_str(), t_pos, prefix.c_str(), t_vel,
                 prefix.c_str(), t_acc, prefix.c_str(), t_virt, prefix.c_str(), t_dyn, prefix.c_str(), t_newton,
                 prefix.c_str(), t_diag, prefix.c_str(), t_forward, prefix.c_str(), t_rk4, prefix.c_str(),
-                t_regressor, prefix.c_str(), t_batch);
+                t_regressor, prefix.c_str(), t_batch, prefix.c_str(), t_workspace, prefix.c_str(),
+                t_workspace_one_by_one);
   return text;
 }
 
