@@ -54,9 +54,9 @@ class PoseBatch {
   PoseBatch& operator=(const PoseBatch&) = delete;
 
   // Pose s of the rows q, of which those before `end` may be measured with
-  // it: measure_pose()'s status, its measures in measures() and its Data
-  // (the strokes, the forces and the Jacobian) in data(). Take the poses of
-  // one q in order: each pack is measured once, at its first pose.
+  // it: measure_pose()'s status, its measures in measures() and its strokes
+  // in data().stroke (with statics, its forces in data().force). Take the
+  // poses of one q in order: each pack is measured once, at its first pose.
   Status measure(const double* q, std::size_t s, std::size_t end);
   const Data& data() const { return data_; }
   const PoseMeasures& measures() const { return measures_; }
