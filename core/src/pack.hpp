@@ -170,6 +170,13 @@ Pack<W> friction_sign(const Pack<W>& rate) {
   return select(rate > 0.0, Pack<W>(1.0), select(rate < 0.0, Pack<W>(-1.0), Pack<W>(0.0)));
 }
 
+// Lane l of a matrix of packs, into the doubles' matrix of the same size.
+template <typename Packs, typename Doubles>
+void take_lane(const Packs& packs, int l, Doubles& doubles) {
+  for (Eigen::Index c = 0; c < doubles.cols(); ++c)
+    for (Eigen::Index r = 0; r < doubles.rows(); ++r) doubles(r, c) = packs(r, c)[l];
+}
+
 }  // namespace paradyn
 
 namespace Eigen {

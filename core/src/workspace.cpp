@@ -35,13 +35,6 @@ S jacobian_determinant(const DataOf<S>& data) {
   return detail::determinant<K>(Eigen::Matrix<S, K, K>(fixed<K, K>(data.jacobian)));
 }
 
-// Lane l of a pack's values, into the doubles' matrix of the same size.
-template <typename Packs, typename Doubles>
-void take_lane(const Packs& packs, int l, Doubles& doubles) {
-  for (Eigen::Index c = 0; c < doubles.cols(); ++c)
-    for (Eigen::Index r = 0; r < doubles.rows(); ++r) doubles(r, c) = packs(r, c)[l];
-}
-
 }  // namespace
 
 Status measure_pose(const Model& model, Data& data, VectorRef q, const Limits& limits, bool statics,
