@@ -7,6 +7,7 @@
 #include "accelerations.hpp"
 #include "checked_input.hpp"
 #include "inverse_dynamics.hpp"
+#include "joint_angles.hpp"
 #include "sample_packs.hpp"
 #include "paradyn/energy.hpp"
 #include "paradyn/parallel.hpp"
@@ -437,7 +438,7 @@ FieldValues<S> field_values(const DataOf<S>& data, DataField field) {
 }  // namespace
 
 // The samples of a batch through the stages W at a time, one per lane of a
-// pack, for the outputs that copy a field of Data.
+// pack, for the outputs that copy a field of Data, and the limits.
 struct SamplePacks {
   static constexpr int kWidth = kPackWidth;
   using P = detail::SamplePack;
@@ -445,8 +446,32 @@ struct SamplePacks {
     return detail::packs_serve(model) && output.write.field;
   }
 
-  explicit SamplePacks(const Model& model) : data(model) {}
+  explicit SamplePacks(const Model& model) : data(model), lane(model) {
+    for (VecX* v : {&lane_diagnostics.hooke_angle, &lane_diagnostics.ball_angle}) v->setZero(model.legs());
+  }
   DataOf<P> data;
+  VecXOf<P> hooke_angle, ball_angle;
+  P platform_tilt;
+  Data lane;  // what limit_values() reads of one lane's sample
+  Diagnostics lane_diagnostics;
+
+  // limit_values() of the W samples s..s+W-1, none singular, into the
+  // report and `violated`.
+  void check_limits(const Model& model, const Limits& limits, std::size_t s, LimitValues& values,
+                    LimitReport& report, bool* violated) {
+    detail::joint_angles(model, data, hooke_angle, ball_angle, platform_tilt);
+    for (int l = 0; l < kWidth; ++l) {
+      take_lane(data.stroke, l, lane.stroke);
+      take_lane(data.force, l, lane.force);
+      take_lane(hooke_angle, l, lane_diagnostics.hooke_angle);
+      take_lane(ball_angle, l, lane_diagnostics.ball_angle);
+      lane_diagnostics.platform_tilt = platform_tilt[l];
+      limit_values(model, limits, lane, lane_diagnostics, true, values);
+      const std::size_t sample = s + static_cast<std::size_t>(l);
+      report.add(static_cast<long>(sample), values);
+      if (violated) violated[sample] = values.violated;
+    }
+  }
 
   bool run(const Model& model, const double* q, const double* qd, const double* qdd, std::size_t s) {
     return detail::evaluate_pack(model, data, q, qd, qdd, s, Stage::dynamics);
@@ -507,7 +532,7 @@ bool evaluate_pack(const Model& model, DataOf<SamplePack>& data, const double* q
 
 Batch::Batch(const Model& model, std::vector<BatchColumn> columns, BatchOptions options)
     : model_(model), columns_(std::move(columns)), options_(options), data_(model) {
-  bool packed = !options_.limits;
+  bool packed = true;
   for (const BatchColumn& c : columns_) {
     reactions_ |= c.output->needs == OutputNeeds::reactions;
     diagnostics_ |= c.output->needs == OutputNeeds::diagnostics;
@@ -572,6 +597,7 @@ bool Batch::run(const double* q, const double* qd, const double* qdd, std::size_
           if (c.first_not_finite > s + l && !all_finite(values + l * c.size, c.size)) c.first_not_finite = s + l;
         }
       }
+      if (options_.limits) packs_->check_limits(model_, *options_.limits, s, limit_values_, limit_report_, violated);
       s += width;
       continue;
     }

@@ -1,4 +1,5 @@
 // The batch's policy: what a sample's outputs are for each status.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -201,6 +202,74 @@ TEST(Batch, PacksOfSamplesGiveEachSampleItsOwnValuesAndStatus) {
                 << testing::kind_name(kind) << " sample " << s << " " << c.output->name;
           }
         }
+      }
+    }
+  }
+}
+
+// Between the middle two of a measure's values over the samples: about
+// half of them beyond it, none within round-off of it.
+double between_the_middle_two(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return 0.5 * (values[values.size() / 2 - 1] + values[values.size() / 2]);
+}
+
+// Limits that about half the samples exceed, each limit: the packs' report
+// and flags are those of the samples one by one (an output that packs do
+// not give sends every sample alone).
+TEST(Batch, PacksCheckEachSamplesLimitsAsItAlone) {
+  testing::Random random(83);
+  for (const auto kind : testing::kKinds) {
+    const Model model(random.member(kind));
+    const int k = model.coordinates();
+    const size_t n = 23;
+    std::vector<double> q, qd, qdd, strokes, forces, hooke, ball, tilt;
+    Data data(model);
+    Diagnostics diagnosed;
+    for (size_t s = 0; s < n; ++s) {
+      const testing::Motion m = testing::random_motion(random, model);
+      q.insert(q.end(), m.q0.data(), m.q0.data() + k);
+      qd.insert(qd.end(), m.qd0.data(), m.qd0.data() + k);
+      qdd.insert(qdd.end(), m.qdd0.data(), m.qdd0.data() + k);
+      ASSERT_EQ(evaluate(model, data, m.q0, m.qd0, m.qdd0), Status::ok);
+      diagnostics(model, data, diagnosed);
+      strokes.push_back(data.stroke.maxCoeff());
+      forces.push_back(data.force.cwiseAbs().maxCoeff());
+      hooke.push_back(diagnosed.hooke_angle.maxCoeff());
+      ball.push_back(diagnosed.ball_angle.maxCoeff());
+      tilt.push_back(diagnosed.platform_tilt);
+    }
+    Limits limits;
+    limits.stroke_max = between_the_middle_two(strokes);
+    limits.force_max = between_the_middle_two(forces);
+    limits.hooke_angle_max = between_the_middle_two(hooke);
+    limits.ball_angle_max = between_the_middle_two(ball);
+    limits.platform_tilt_max = between_the_middle_two(tilt);
+    std::vector<LimitReport> reports;
+    std::vector<std::vector<char>> flags;
+    for (bool with_pinned_output : {false, true}) {
+      std::vector<std::string> names = pack_outputs(model);
+      if (with_pinned_output) names.push_back("ball_joint");
+      Columns batch(model, n, &names);
+      bool violated[n] = {};
+      const BatchResult result = run_batch(model, batch.columns, BatchOptions{true, &limits}, q.data(), qd.data(),
+                                           qdd.data(), n, 1, violated);
+      ASSERT_EQ(result.failure.status, Status::ok) << testing::kind_name(kind);
+      reports.push_back(result.limits);
+      flags.emplace_back(violated, violated + n);
+    }
+    EXPECT_EQ(flags[0], flags[1]) << testing::kind_name(kind);
+    EXPECT_GT(std::count(flags[1].begin(), flags[1].end(), 1), 0) << testing::kind_name(kind);
+    for (int l = 0; l < kLimitCount; ++l) {
+      for (int i = 0; i < kMaxLegs; ++i) {
+        const LimitRecord &packed = reports[0].record[l][i], &alone = reports[1].record[l][i];
+        const std::string where =
+            testing::kind_name(kind) + " limit " + std::to_string(l) + " leg " + std::to_string(i);
+        EXPECT_EQ(packed.count, alone.count) << where;
+        EXPECT_EQ(packed.first, alone.first) << where;
+        EXPECT_EQ(packed.worst, alone.worst) << where;
+        EXPECT_NEAR(packed.first_value, alone.first_value, 1e-12 * (1.0 + std::abs(alone.first_value))) << where;
+        EXPECT_NEAR(packed.worst_value, alone.worst_value, 1e-12 * (1.0 + std::abs(alone.worst_value))) << where;
       }
     }
   }

@@ -132,9 +132,9 @@ class Batch {
   // Samples [begin, end) of q, qd, qdd (row-major, k values each) into the
   // columns; `violated`, if given, gets a flag per sample (with limits).
   // Stops at the first sample that fails and returns false. When every
-  // column copies a field of Data (OutputWriter::field), without limits,
-  // samples go through the stages in packs (src/pack.hpp); a pack where one
-  // of them fails or is singular goes again one by one.
+  // column copies a field of Data (OutputWriter::field), samples go through
+  // the stages in packs (src/pack.hpp), their limits checked lane by lane;
+  // a pack where one of them fails or is singular goes again one by one.
   bool run(const double* q, const double* qd, const double* qdd, std::size_t begin, std::size_t end,
            bool* violated = nullptr);
 
