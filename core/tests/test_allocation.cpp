@@ -137,6 +137,40 @@ TEST(Allocation, NoneInTheBatchPerSample) {
   EXPECT_EQ(calls, 0);
 }
 
+// The batch in packs of samples, with limits, for every kind: the outputs
+// that copy a field of Data.
+TEST(Allocation, NoneInThePackedBatchWithLimits) {
+  Random random(12);
+  for (const auto kind : testing::kKinds) {
+    const Model model(random.member(kind));
+    const int k = model.coordinates();
+    const size_t n = 203;
+    std::vector<double> q, qd, qdd;
+    for (size_t s = 0; s < n; ++s) {
+      const testing::Motion m = testing::random_motion(random, model);
+      q.insert(q.end(), m.q0.data(), m.q0.data() + k);
+      qd.insert(qd.end(), m.qd0.data(), m.qd0.data() + k);
+      qdd.insert(qdd.end(), m.qdd0.data(), m.qdd0.data() + k);
+    }
+    std::vector<std::vector<double>> values;
+    std::vector<BatchColumn> columns;
+    for (const Output* o : select_outputs(model, Method::virtual_powers, nullptr)) {
+      if (!o->write.field) continue;
+      values.emplace_back(n * o->size(model));
+      columns.push_back({o, values.back().data(), o->size(model)});
+    }
+    Limits limits;
+    limits.hooke_angle_max = 0.1;
+    const std::unique_ptr<bool[]> violated(new bool[n]());
+    Batch batch(model, columns, BatchOptions{true, &limits});
+    bool done = false;
+    const long calls = heap_calls_during(
+        [&] { done = batch.run(q.data(), qd.data(), qdd.data(), 0, n, violated.get()); });
+    EXPECT_TRUE(done) << testing::kind_name(kind);
+    EXPECT_EQ(calls, 0) << testing::kind_name(kind);
+  }
+}
+
 TEST(Allocation, NoneInTheLoopOfEveryKind) {
   Random random(11);
   for (const auto kind : testing::kKinds) {
