@@ -8,11 +8,11 @@
 #include "checked_input.hpp"
 #include "inverse_dynamics.hpp"
 #include "joint_angles.hpp"
-#include "sample_packs.hpp"
 #include "paradyn/energy.hpp"
 #include "paradyn/parallel.hpp"
 #include "paradyn/regressor.hpp"
 #include "positions.hpp"
+#include "sample_packs.hpp"
 #include "velocities.hpp"
 
 namespace paradyn {

@@ -2,9 +2,9 @@
 
 #include <limits>
 
-#include "paradyn/algorithms.hpp"
 #include "inverse.hpp"
 #include "joint_angles.hpp"
+#include "paradyn/algorithms.hpp"
 #include "sample_packs.hpp"
 
 namespace paradyn {
