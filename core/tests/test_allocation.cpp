@@ -113,6 +113,23 @@ TEST(Allocation, CountersSeeTheHeap) {
 #endif
 }
 
+// Heap calls during one Batch::run of the rows q, qd, qdd into columns of
+// `outputs`, each sample's limits flagged; `done`: it went through.
+long heap_calls_of_batch(const Model& model, const std::vector<const Output*>& outputs, BatchOptions options,
+                         const std::vector<double>& q, const std::vector<double>& qd, const std::vector<double>& qdd,
+                         bool& done) {
+  const size_t n = q.size() / static_cast<size_t>(model.coordinates());
+  std::vector<std::vector<double>> values;
+  std::vector<BatchColumn> columns;
+  for (const Output* o : outputs) {
+    values.emplace_back(n * o->size(model));
+    columns.push_back({o, values.back().data(), o->size(model)});
+  }
+  const std::unique_ptr<bool[]> violated(new bool[n]());
+  Batch batch(model, columns, options);
+  return heap_calls_during([&] { done = batch.run(q.data(), qd.data(), qdd.data(), 0, n, violated.get()); });
+}
+
 // The batch over every output, regular samples and one exactly on a Hooke
 // joint's singularity kept with its NaN.
 TEST(Allocation, NoneInTheBatchPerSample) {
@@ -120,21 +137,13 @@ TEST(Allocation, NoneInTheBatchPerSample) {
   const size_t n = 1000;
   std::vector<double> q(n), qd(n, 0.1), qdd(n, 0.2);
   for (size_t s = 0; s < n; ++s) q[s] = s % 10 == 0 ? 0.0 : 1.0 + 0.1 * std::sin(0.01 * s);
-  std::vector<std::vector<double>> values;
-  std::vector<BatchColumn> columns;
-  for (const Output* o : select_outputs(model, Method::newton_euler, nullptr)) {
-    values.emplace_back(n * o->size(model));
-    columns.push_back({o, values.back().data(), o->size(model)});
-  }
   Limits limits;
   limits.stroke_max = 0.01;
-  const std::unique_ptr<bool[]> violated(new bool[n]());
-  Batch batch(model, columns, BatchOptions{false, &limits});
   bool done = false;
-  const long calls = heap_calls_during(
-      [&] { done = batch.run(q.data(), qd.data(), qdd.data(), 0, n, violated.get()); });
+  EXPECT_EQ(heap_calls_of_batch(model, select_outputs(model, Method::newton_euler, nullptr), {false, &limits}, q, qd,
+                                qdd, done),
+            0);
   EXPECT_TRUE(done);
-  EXPECT_EQ(calls, 0);
 }
 
 // The batch in packs of samples, with limits, for every kind: the outputs
@@ -143,31 +152,16 @@ TEST(Allocation, NoneInThePackedBatchWithLimits) {
   Random random(12);
   for (const auto kind : testing::kKinds) {
     const Model model(random.member(kind));
-    const int k = model.coordinates();
-    const size_t n = 203;
-    std::vector<double> q, qd, qdd;
-    for (size_t s = 0; s < n; ++s) {
-      const testing::Motion m = testing::random_motion(random, model);
-      q.insert(q.end(), m.q0.data(), m.q0.data() + k);
-      qd.insert(qd.end(), m.qd0.data(), m.qd0.data() + k);
-      qdd.insert(qdd.end(), m.qdd0.data(), m.qdd0.data() + k);
-    }
-    std::vector<std::vector<double>> values;
-    std::vector<BatchColumn> columns;
+    const auto [q, qd, qdd] = testing::random_motion_rows(random, model, 203);
+    std::vector<const Output*> fields;
     for (const Output* o : select_outputs(model, Method::virtual_powers, nullptr)) {
-      if (!o->write.field) continue;
-      values.emplace_back(n * o->size(model));
-      columns.push_back({o, values.back().data(), o->size(model)});
+      if (o->write.field) fields.push_back(o);
     }
     Limits limits;
     limits.hooke_angle_max = 0.1;
-    const std::unique_ptr<bool[]> violated(new bool[n]());
-    Batch batch(model, columns, BatchOptions{true, &limits});
     bool done = false;
-    const long calls = heap_calls_during(
-        [&] { done = batch.run(q.data(), qd.data(), qdd.data(), 0, n, violated.get()); });
+    EXPECT_EQ(heap_calls_of_batch(model, fields, {true, &limits}, q, qd, qdd, done), 0) << testing::kind_name(kind);
     EXPECT_TRUE(done) << testing::kind_name(kind);
-    EXPECT_EQ(calls, 0) << testing::kind_name(kind);
   }
 }
 

@@ -172,15 +172,7 @@ TEST(Batch, PacksOfSamplesGiveEachSampleItsOwnValuesAndStatus) {
     const Model model(random.member(kind));
     const int k = model.coordinates();
     const size_t n = 23;  // five packs and a tail of three
-    std::vector<double> q, qd, qdd;
-    for (size_t s = 0; s < n; ++s) {
-      const testing::Motion m = testing::random_motion(random, model);
-      for (int j = 0; j < k; ++j) {
-        q.push_back(m.q0(j));
-        qd.push_back(m.qd0(j));
-        qdd.push_back(m.qdd0(j));
-      }
-    }
+    const auto [q, qd, qdd] = testing::random_motion_rows(random, model, n);
     for (bool with_pinned_output : {false, true}) {
       // With an output that packs do not give, every sample goes alone.
       std::vector<std::string> names = pack_outputs(model);
@@ -223,15 +215,13 @@ TEST(Batch, PacksCheckEachSamplesLimitsAsItAlone) {
     const Model model(random.member(kind));
     const int k = model.coordinates();
     const size_t n = 23;
-    std::vector<double> q, qd, qdd, strokes, forces, hooke, ball, tilt;
+    const auto [q, qd, qdd] = testing::random_motion_rows(random, model, n);
+    std::vector<double> strokes, forces, hooke, ball, tilt;
     Data data(model);
     Diagnostics diagnosed;
     for (size_t s = 0; s < n; ++s) {
-      const testing::Motion m = testing::random_motion(random, model);
-      q.insert(q.end(), m.q0.data(), m.q0.data() + k);
-      qd.insert(qd.end(), m.qd0.data(), m.qd0.data() + k);
-      qdd.insert(qdd.end(), m.qdd0.data(), m.qdd0.data() + k);
-      ASSERT_EQ(evaluate(model, data, m.q0, m.qd0, m.qdd0), Status::ok);
+      const Eigen::Map<const VecX> qs(&q[s * k], k), qds(&qd[s * k], k), qdds(&qdd[s * k], k);
+      ASSERT_EQ(evaluate(model, data, qs, qds, qdds), Status::ok);
       diagnostics(model, data, diagnosed);
       strokes.push_back(data.stroke.maxCoeff());
       forces.push_back(data.force.cwiseAbs().maxCoeff());

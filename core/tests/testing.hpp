@@ -380,6 +380,23 @@ inline Motion random_motion(Random& random, const Model& model) {
   return {random.pose(model), random.rates(model), random.rates(model)};
 }
 
+// The q0, qd0, qdd0 of n random motions as rows of k values each: a
+// batch's inputs.
+struct MotionRows {
+  std::vector<double> q, qd, qdd;
+};
+
+inline MotionRows random_motion_rows(Random& random, const Model& model, size_t n) {
+  MotionRows rows;
+  for (size_t s = 0; s < n; ++s) {
+    const Motion m = random_motion(random, model);
+    rows.q.insert(rows.q.end(), m.q0.data(), m.q0.data() + m.q0.size());
+    rows.qd.insert(rows.qd.end(), m.qd0.data(), m.qd0.data() + m.qd0.size());
+    rows.qdd.insert(rows.qdd.end(), m.qdd0.data(), m.qdd0.data() + m.qdd0.size());
+  }
+  return rows;
+}
+
 inline Motion at_rest(const VecX& q) { return {q, VecX::Zero(q.size()), VecX::Zero(q.size())}; }
 
 // Largest difference of two poses, revolute coordinates compared modulo 2 pi.
